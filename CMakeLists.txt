@@ -61,8 +61,11 @@ function(centibug_module name dir)
 endfunction()
 
 centibug_module(centibug_core core)
+# The strict YAML reader (file:line:field errors) shared by every YAML input format.
+centibug_module(centibug_yaml yaml)
+target_link_libraries(centibug_yaml PUBLIC centibug_core yaml-cpp)
 centibug_module(centibug_world world)
-target_link_libraries(centibug_world PUBLIC centibug_core PRIVATE yaml-cpp)
+target_link_libraries(centibug_world PUBLIC centibug_core PRIVATE centibug_yaml yaml-cpp)
 centibug_module(centibug_motion motion)
 target_link_libraries(centibug_motion PUBLIC centibug_world)
 centibug_module(centibug_sensor sensor)
@@ -74,7 +77,7 @@ target_link_libraries(centibug_planners PUBLIC centibug_sensor centibug_robot)
 centibug_module(centibug_sim sim)
 target_link_libraries(centibug_sim PUBLIC centibug_planners centibug_sensor centibug_robot)
 centibug_module(centibug_scenario scenario ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.cc)
-target_link_libraries(centibug_scenario PUBLIC centibug_sim centibug_motion PRIVATE yaml-cpp)
+target_link_libraries(centibug_scenario PUBLIC centibug_sim centibug_motion centibug_yaml PRIVATE yaml-cpp)
 centibug_module(centibug_output output)
 target_link_libraries(centibug_output PUBLIC centibug_scenario PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 # The optimal reference (visibility graph, any-angle and octile grid search): full knowledge
@@ -89,7 +92,7 @@ target_link_libraries(centibug_bench PUBLIC centibug_output centibug_reference P
 add_library(centibug INTERFACE)
 target_link_libraries(centibug INTERFACE centibug_bench centibug_reference centibug_output centibug_scenario centibug_sim
                       centibug_planners centibug_sensor centibug_robot centibug_motion
-                      centibug_world centibug_core)
+                      centibug_world centibug_yaml centibug_core)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/centibug/*.cc)
 add_executable(centibug_cli ${cli_sources})
@@ -131,4 +134,10 @@ endif()
 
 if(CENTIBUG_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# libFuzzer targets (clang only): see fuzz/README.md.
+option(CENTIBUG_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(CENTIBUG_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -26,6 +26,10 @@ struct BenchCase {
   std::string source;    ///< file name for error messages (a file path or "<suite>:<case>")
   std::string base_dir;  ///< relative paths in `yaml` resolve against this folder
   std::optional<double> octile_m;  ///< [m] published MovingAI optimal length x cell_size
+  /// Where the suite file asked for this case, for errors about the case as a whole.
+  std::string suite_file;
+  int suite_line = 0;
+  std::string suite_field;
 };
 
 /// A planner entry: `name` is what the summaries show, so one type may appear twice.

@@ -2,8 +2,10 @@
 // Outcomes of a simulation are values (see simulator.h), never exceptions.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace centibug {
 
@@ -24,5 +26,10 @@ class InputError : public std::runtime_error {
   std::string field_;
   std::string message_;
 };
+
+/// A value from a file as it should appear in an error message: at most `max_chars`
+/// characters (cut with "..." and the full length), control characters shown as `\n`,
+/// `\t`, `\xNN`, so that one bad value never floods a terminal or breaks a line.
+std::string ClipValue(std::string_view value, std::size_t max_chars = 80);
 
 }  // namespace centibug

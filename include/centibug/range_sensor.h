@@ -24,6 +24,11 @@ struct RangeSensorDef {
   double pan_limit = kPi / 2.0;
 };
 
+/// The most beams one scan may have (0.01 degree over 360 degrees is 36,001): bounds the
+/// work of every step. The loader rejects a sensor with more at its line.
+inline constexpr double kMaxBeamsPerScan = 100'000;
+
+/// round(fov / angle_increment) + 1; throws InputError beyond kMaxBeamsPerScan.
 int BeamCount(const RangeSensorDef& def);
 
 /// One scan. Beam i points at angle_min + i * angle_increment relative to the sensor

@@ -85,7 +85,12 @@ ScenarioDef ParseScenario(const std::string& yaml_text, const std::string& sourc
 ScenarioDef DefaultScenario();
 const std::string& DefaultScenarioYaml();
 
-/// Static obstacles, maps, then moving obstacles in ScenarioDef::moving order.
+/// The static obstacles in file order, exact duplicates (same type, same numbers) left out:
+/// they add no space to the world, only work.
+std::vector<Shape> DistinctStaticShapes(const ScenarioDef& scenario);
+
+/// Static obstacles (DistinctStaticShapes), maps, then moving obstacles in
+/// ScenarioDef::moving order.
 World BuildWorld(const ScenarioDef& scenario);
 Problem BuildProblem(const ScenarioDef& scenario);
 

@@ -22,6 +22,7 @@
 #include "centibug/metrics.h"
 #include "centibug/reference.h"
 #include "centibug/simulator.h"
+#include "yaml/strict_yaml.h"
 
 namespace centibug::bench {
 namespace {
@@ -97,7 +98,7 @@ std::string DumpPath(const std::string& dir, const RunSpec& run, const BenchCase
 // The scenario of one run as a file `centibug run` reproduces it from (same trace hash).
 void DumpRun(const std::string& path, const BenchCase& bench_case, const PreparedCase& prepared,
              const PlannerEntry& planner, std::uint64_t seed) {
-  YAML::Node root = YAML::Load(bench_case.yaml);
+  YAML::Node root = strict_yaml::LoadYamlText(bench_case.yaml, bench_case.source);
   // Relative map and crowd files resolve against the case's folder: write them out resolved.
   const std::filesystem::path base(bench_case.base_dir);
   for (const char* list : {"maps", "crowds"}) {
@@ -118,8 +119,10 @@ void DumpRun(const std::string& path, const BenchCase& bench_case, const Prepare
   root["sim"]["scan_record_every"] = 0;
   YAML::Emitter out;
   out << root;
-  WriteFileAtomic(path, fmt::format("# centibug bench: {} x {} x seed {}\n{}\n", bench_case.name,
-                                    planner.name, seed, out.c_str()));
+  // The comment is one line whatever the name holds (ClipValue escapes line breaks).
+  WriteFileAtomic(path, fmt::format("# centibug bench: {} x {} x seed {}\n{}\n",
+                                    ClipValue(bench_case.name, 200), planner.name, seed,
+                                    out.c_str()));
 }
 
 CsvRow MakeRow(const Suite& suite, const RunSpec& run, const std::string& git_revision,

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -18,7 +19,7 @@
 
 namespace centibug::bench {
 
-using scenario_internal::Field;
+using strict_yaml::Field;
 
 namespace internal {
 
@@ -51,6 +52,10 @@ std::vector<std::string> ExpandGlob(const std::string& pattern, const Field& fie
 namespace {
 
 std::string ReadFile(const std::string& path, const std::string& what) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path, 0, "", "is a directory, not a " + what);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open the " + what);
   std::ostringstream text;
@@ -83,6 +88,9 @@ void ParseScenarioFiles(const Field& list, const std::string& base_dir, const Lo
       bench_case.family = family;
       bench_case.yaml = ReadFile(file, "scenario file");
       bench_case.source = file;
+      bench_case.suite_file = at.file();
+      bench_case.suite_line = at.line();
+      bench_case.suite_field = at.path();
       bench_case.base_dir = std::filesystem::path(file).parent_path().string();
       if (bench_case.base_dir.empty()) bench_case.base_dir = ".";
       // The scenario's own errors name its file and line.
@@ -136,6 +144,9 @@ void ParseGenerators(const Field& list, const std::string& suite_file, const Loa
       bench_case.name = info->family + "-" + std::to_string(seed) + "-" + std::to_string(i);
       bench_case.source = suite_file + ":" + bench_case.name;
       bench_case.base_dir = ".";
+      bench_case.suite_file = entry.file();
+      bench_case.suite_line = entry.line();
+      bench_case.suite_field = entry.path();
       try {
         ParseScenario(bench_case.yaml, bench_case.source, bench_case.base_dir, options);
       } catch (const InputError& error) {
@@ -205,12 +216,12 @@ std::vector<PlannerEntry> ParsePlanners(const Field& field) {
 TimeLimit ParseLimits(const Field& field) {
   field.ExpectKeys({"max_time_s", "optimal_factor", "min_time_s"});
   TimeLimit limit;
-  limit.max_time_s = scenario_internal::NumberOr(field, "max_time_s", limit.max_time_s,
-                                                 scenario_internal::Positive());
-  limit.optimal_factor = scenario_internal::NumberOr(field, "optimal_factor", limit.optimal_factor,
-                                                     scenario_internal::AtLeast(0.0));
-  limit.min_time_s = scenario_internal::NumberOr(field, "min_time_s", limit.min_time_s,
-                                                 scenario_internal::Positive());
+  limit.max_time_s = strict_yaml::NumberOr(field, "max_time_s", limit.max_time_s,
+                                                 strict_yaml::Positive());
+  limit.optimal_factor = strict_yaml::NumberOr(field, "optimal_factor", limit.optimal_factor,
+                                                     strict_yaml::AtLeast(0.0));
+  limit.min_time_s = strict_yaml::NumberOr(field, "min_time_s", limit.min_time_s,
+                                                 strict_yaml::Positive());
   return limit;
 }
 
@@ -218,9 +229,11 @@ TimeLimit ParseLimits(const Field& field) {
 
 Suite ParseSuite(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir, const LoadOptions& options) {
-  const YAML::Node root = scenario_internal::LoadYamlText(yaml_text, source_name);
-  if (root.IsNull()) throw InputError(source_name, 0, "", "the suite is empty");
-  const Field file = scenario_internal::RootField(root, source_name);
+  const YAML::Node root = strict_yaml::LoadYamlText(yaml_text, source_name);
+  if (root.IsNull()) {
+    throw InputError(source_name, 1, "", "the suite is empty (it needs at least planners and scenarios)");
+  }
+  const Field file = strict_yaml::RootField(root, source_name);
   file.ExpectKeys({"name", "description", "scenarios", "generators", "movingai", "planners",
                    "seeds", "limits"});
   Suite suite;
@@ -269,11 +282,13 @@ Suite ParseSuite(const std::string& yaml_text, const std::string& source_name,
   if (suite.cases.empty()) {
     file.Fail("the suite has no scenarios (give scenarios, generators or movingai)");
   }
-  std::set<std::string> names;
+  std::map<std::string, const BenchCase*> names;
   for (const BenchCase& c : suite.cases) {
-    if (!names.insert(c.name).second) {
-      throw InputError(source_name, 0, "scenarios",
-                       "two scenarios are both named '" + c.name + "' (" + c.source + ")");
+    const auto [it, added] = names.emplace(c.name, &c);
+    if (!added) {
+      throw InputError(c.suite_file, c.suite_line, c.suite_field,
+                       "two scenarios are both named '" + ClipValue(c.name) + "' (" +
+                           ClipValue(it->second->source) + " and " + ClipValue(c.source) + ")");
     }
   }
   return suite;

@@ -20,7 +20,7 @@
 
 namespace centibug::bench::internal {
 
-using scenario_internal::Field;
+using strict_yaml::Field;
 
 namespace {
 
@@ -38,7 +38,7 @@ void ParseMovingAiEntry(const Field& entry, const LoadOptions& options, Suite* s
   const Field map_field = entry.Required("map");
   const std::string pattern = map_field.String();
   if (pattern.empty()) map_field.Fail("must not be empty");
-  const double cell_size = entry.Required("cell_size").Number(scenario_internal::Positive());
+  const double cell_size = entry.Required("cell_size").Number(strict_yaml::Positive());
   const int wanted = static_cast<int>(entry.Required("rows").Integer(1, 1000000));
   std::optional<int> max_bucket;
   if (const std::optional<Field> b = entry.Optional("max_bucket")) {
@@ -137,6 +137,9 @@ void ParseMovingAiEntry(const Field& entry, const LoadOptions& options, Suite* s
       bench_case.name = stem + "-" + std::to_string(row.line);
       bench_case.octile_m = row.optimal_length * cell_size;
       bench_case.source = suite->source + ":" + bench_case.name;
+      bench_case.suite_file = entry.file();
+      bench_case.suite_line = entry.line();
+      bench_case.suite_field = entry.path();
       bench_case.base_dir = ".";
       bench_case.yaml = fmt::format(
           "name: {}\n"

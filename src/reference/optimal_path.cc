@@ -28,7 +28,7 @@ double ReferenceRadius(const ScenarioDef& scenario) { return VirtualRadius(scena
 
 ReferencePath OptimalPath(const ScenarioDef& scenario, const ReferenceOptions& options) {
   StaticObstacles obstacles;
-  for (const ObstacleDef& obstacle : scenario.obstacles) obstacles.shapes.push_back(obstacle.shape);
+  obstacles.shapes = DistinctStaticShapes(scenario);
   for (const MapDef& map : scenario.maps) obstacles.grids.push_back(map.grid);
   const double radius = options.radius < 0.0 ? ReferenceRadius(scenario) : options.radius;
   ReferencePath path =

@@ -11,7 +11,7 @@ namespace centibug::scenario_internal {
 void CheckPlacement(const ScenarioDef& def, const TaskFields& task) {
   // The goal check is static-only: a moving obstacle over the goal at t = 0 moves away.
   World static_world;
-  for (const ObstacleDef& obstacle : def.obstacles) static_world.AddStatic(obstacle.shape);
+  for (const Shape& shape : DistinctStaticShapes(def)) static_world.AddStatic(shape);
   for (const MapDef& map : def.maps) static_world.AddGrid(map.grid);
   const World world = BuildWorld(def);
   const Chain chain(def.robot, def.start);

@@ -1,9 +1,11 @@
 // Entry points: read the text, parse the YAML (syntax errors become InputError with the
 // line), then the sections in a fixed order, then the placement checks.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <system_error>
 
 #include "centibug/errors.h"
 #include "centibug/scenario.h"
@@ -17,7 +19,7 @@ ScenarioDef ParseScenario(const std::string& yaml_text, const std::string& sourc
                           const std::string& base_dir, const LoadOptions& options) {
   const YAML::Node root = scenario_internal::LoadYamlText(yaml_text, source_name);
   if (root.IsNull()) {
-    throw InputError(source_name, 0, "", "the scenario is empty (it needs at least a task)");
+    throw InputError(source_name, 1, "", "the scenario is empty (it needs at least a task)");
   }
   const Field file = scenario_internal::RootField(root, source_name);
   file.ExpectKeys({"name", "description", "world", "robot", "sensor", "task", "planner", "sim"});
@@ -28,6 +30,12 @@ ScenarioDef ParseScenario(const std::string& yaml_text, const std::string& sourc
   if (name) {
     def.name = name->String();
     if (def.name.empty()) name->Fail("must not be empty");
+    // Names go into file names, CSV rows, SVG titles and one-line messages.
+    if (std::any_of(def.name.begin(), def.name.end(),
+                    [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+      name->Fail("must be one line without control characters, got '" + ClipValue(def.name) +
+                 "'");
+    }
   } else {
     def.name = std::filesystem::path(source_name).stem().string();
     if (def.name.empty()) def.name = "scenario";
@@ -55,6 +63,10 @@ ScenarioDef ParseScenario(const std::string& yaml_text, const std::string& sourc
 }
 
 ScenarioDef LoadScenario(const std::string& path, const LoadOptions& options) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path, 0, "", "is a directory, not a scenario file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open the scenario file");
   std::ostringstream text;

@@ -7,9 +7,22 @@
 #include <vector>
 
 #include "centibug/scenario.h"
-#include "scenario/yaml_reader.h"
+#include "yaml/strict_yaml.h"
 
 namespace centibug::scenario_internal {
+
+// The strict YAML reader is shared by every input format (src/yaml); the scenario parsers
+// use it unqualified.
+using strict_yaml::AtLeast;
+using strict_yaml::Between;
+using strict_yaml::DegreesOr;
+using strict_yaml::Field;
+using strict_yaml::FormatNumber;
+using strict_yaml::Limits;
+using strict_yaml::LoadYamlText;
+using strict_yaml::NumberOr;
+using strict_yaml::Positive;
+using strict_yaml::RootField;
 
 /// Where a file path written in a scenario points: `data:` paths resolve against
 /// options.data_dir (itself against the current directory when relative), other relative

@@ -9,6 +9,7 @@
 #include "centibug/errors.h"
 #include "centibug/motion_models.h"
 #include "scenario/parse.h"
+#include "scenario/ranges.h"
 
 namespace centibug::scenario_internal {
 namespace {
@@ -18,8 +19,8 @@ Aabb ParseRegion(const Field& region) {
     region.Fail("expected a list of 4 numbers [xmin, ymin, xmax, ymax]");
   }
   const std::vector<Field> values = region.Items();
-  const Aabb box{{values[0].Number(), values[1].Number()},
-                 {values[2].Number(), values[3].Number()}};
+  const Aabb box{{values[0].Number(CoordinateRange()), values[1].Number(CoordinateRange())},
+                 {values[2].Number(CoordinateRange()), values[3].Number(CoordinateRange())}};
   if (!(box.min.x < box.max.x) || !(box.min.y < box.max.y)) {
     region.Fail("needs xmin < xmax and ymin < ymax");
   }
@@ -41,12 +42,13 @@ CrowdDef ParseCrowd(const Field& crowd, const std::string& base_dir, const LoadO
   def.resolved = ExistingFile(file, base_dir, options, "pedestrian track");
 
   CrowdOptions crowd_options;
-  crowd_options.radius = NumberOr(crowd, "radius", crowd_options.radius, Positive());
-  crowd_options.time_offset = NumberOr(crowd, "time_offset", 0.0, Limits{});
+  crowd_options.radius =
+      NumberOr(crowd, "radius", crowd_options.radius, PositiveUpTo(kMaxRobotPart));
+  crowd_options.time_offset = NumberOr(crowd, "time_offset", 0.0, Symmetric(kMaxTime));
   if (const std::optional<Field> translate = crowd.Optional("translate")) {
-    crowd_options.translate = translate->Point();
+    crowd_options.translate = Position(*translate);
   }
-  crowd_options.rotate = DegreesOr(crowd, "rotate_deg", 0.0, Limits{});
+  crowd_options.rotate = HeadingOr(crowd, "rotate_deg", 0.0);
   const std::optional<Field> region = crowd.Optional("region");
   if (region) crowd_options.region = ParseRegion(*region);
   if (const std::optional<Field> max = crowd.Optional("max_pedestrians")) {

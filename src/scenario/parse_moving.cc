@@ -9,9 +9,17 @@
 
 #include "centibug/motion_models.h"
 #include "scenario/parse.h"
+#include "scenario/ranges.h"
 
 namespace centibug::scenario_internal {
 namespace {
+
+// A velocity [vx, vy], each component within +-kMaxSpeed.
+Vec2 Velocity(const Field& field) {
+  const Vec2 v = field.Point();
+  for (const Field& item : field.Items()) item.Number(Symmetric(kMaxSpeed));
+  return v;
+}
 
 std::string PointText(Vec2 p) { return "[" + FormatNumber(p.x) + ", " + FormatNumber(p.y) + "]"; }
 
@@ -25,7 +33,7 @@ std::string ParseLocalShape(const Field& shape, Shape* out) {
     *out = MakeRectangle(Pose2{}, size.x, size.y);
   } else if (name == "circle") {
     shape.ExpectKeys({"type", "radius"});
-    *out = Circle{{0.0, 0.0}, shape.Required("radius").Number(Positive())};
+    *out = Circle{{0.0, 0.0}, shape.Required("radius").Number(PositiveUpTo(kMaxObstacleSize))};
   } else if (name == "polygon") {
     shape.ExpectKeys({"type", "vertices"});
     *out = ParsePolygonVertices(shape.Required("vertices"));
@@ -37,18 +45,18 @@ std::string ParseLocalShape(const Field& shape, Shape* out) {
 
 std::shared_ptr<const ObstacleMotion> ParseConstant(const Field& motion, std::string* text) {
   motion.ExpectKeys({"type", "start", "velocity", "start_time", "end_time", "heading_deg"});
-  const Vec2 start = motion.Required("start").Point();
-  const Vec2 velocity = motion.Required("velocity").Point();
-  const double start_time = NumberOr(motion, "start_time", 0.0, Limits{});
+  const Vec2 start = Position(motion.Required("start"));
+  const Vec2 velocity = Velocity(motion.Required("velocity"));
+  const double start_time = NumberOr(motion, "start_time", 0.0, Symmetric(kMaxTime));
   std::optional<double> end_time;
   if (const std::optional<Field> end = motion.Optional("end_time")) {
-    end_time = end->Number();
+    end_time = end->Number(Symmetric(kMaxTime));
     if (*end_time < start_time) {
       end->Fail("must be >= start_time (" + FormatNumber(start_time) + "), got " +
                 FormatNumber(*end_time));
     }
   }
-  const double heading = DegreesOr(motion, "heading_deg", AngleOf(velocity), Limits{});
+  const double heading = HeadingOr(motion, "heading_deg", AngleOf(velocity));
   *text = "constant from " + PointText(start) + " at " + PointText(velocity) +
           " m/s from t = " + FormatNumber(start_time) + " s" +
           (end_time ? " to t = " + FormatNumber(*end_time) + " s" : "");
@@ -61,7 +69,7 @@ std::shared_ptr<const ObstacleMotion> ParseWaypoints(const Field& motion, std::s
   const std::vector<Field> items = points_field.Items();
   std::vector<Vec2> points;
   for (const Field& item : items) {
-    points.push_back(item.Point());
+    points.push_back(Position(item));
     if (points.size() > 1 && Distance(points[points.size() - 2], points.back()) <= kGeomEps) {
       item.Fail("repeats the previous point (a leg of zero length)");
     }
@@ -69,16 +77,17 @@ std::shared_ptr<const ObstacleMotion> ParseWaypoints(const Field& motion, std::s
   if (points.size() < 2) {
     points_field.Fail("needs at least 2 points, got " + std::to_string(points.size()));
   }
-  const double speed = motion.Required("speed").Number(Positive());
+  const double speed = motion.Required("speed").Number(PositiveUpTo(kMaxSpeed));
   std::vector<double> dwell;
   if (const std::optional<Field> dwell_field = motion.Optional("dwell")) {
-    for (const Field& item : dwell_field->Items()) dwell.push_back(item.Number(AtLeast(0.0)));
+    for (const Field& item : dwell_field->Items()) dwell.push_back(item.Number(NonNegativeUpTo(kMaxTime)));
     if (dwell.size() != points.size()) {
       dwell_field->Fail("needs one dwell time per point (" + std::to_string(points.size()) +
                         "), got " + std::to_string(dwell.size()));
     }
   }
-  const double turn_rate = DegreesOr(motion, "turn_rate_deg", DegToRad(90.0), Positive());
+  const double turn_rate =
+      DegreesOr(motion, "turn_rate_deg", DegToRad(90.0), PositiveUpTo(kMaxTurnRateDeg));
   bool loop = false;
   if (const std::optional<Field> loop_field = motion.Optional("loop")) {
     loop = loop_field->Bool();
@@ -96,11 +105,11 @@ std::shared_ptr<const ObstacleMotion> ParseWaypoints(const Field& motion, std::s
 
 std::shared_ptr<const ObstacleMotion> ParseBounce(const Field& motion, std::string* text) {
   motion.ExpectKeys({"type", "a", "b", "speed"});
-  const Vec2 a = motion.Required("a").Point();
+  const Vec2 a = Position(motion.Required("a"));
   const Field b_field = motion.Required("b");
-  const Vec2 b = b_field.Point();
+  const Vec2 b = Position(b_field);
   if (Distance(a, b) <= kGeomEps) b_field.Fail("must differ from a");
-  const double speed = motion.Required("speed").Number(Positive());
+  const double speed = motion.Required("speed").Number(PositiveUpTo(kMaxSpeed));
   *text = "bounce " + PointText(a) + " <-> " + PointText(b) + " at " + FormatNumber(speed) + " m/s";
   return BounceMotion(a, b, speed);
 }
@@ -114,7 +123,9 @@ std::shared_ptr<const ObstacleMotion> ParseTrack(const Field& motion, std::strin
       item.Fail("expected a list of 3 numbers [t, x, y]");
     }
     const std::vector<Field> values = item.Items();
-    const TrackSample sample{values[0].Number(), {values[1].Number(), values[2].Number()}};
+    const TrackSample sample{values[0].Number(Symmetric(kMaxTime)),
+                             {values[1].Number(CoordinateRange()),
+                              values[2].Number(CoordinateRange())}};
     if (!samples.empty() && !(sample.t > samples.back().t)) {
       values[0].Fail("sample times must increase strictly, got t = " + FormatNumber(sample.t) +
                      " after t = " + FormatNumber(samples.back().t));

@@ -1,8 +1,11 @@
 // `robot:` (the chain of rakes) and `sensor:` (the head's range sensor) sections.
+#include <cmath>
 #include <limits>
 #include <optional>
 
 #include "scenario/parse.h"
+#include "scenario/ranges.h"
+#include "centibug/range_sensor.h"
 
 namespace centibug::scenario_internal {
 namespace {
@@ -10,11 +13,11 @@ namespace {
 RakeDef ParseRake(const Field& rake) {
   rake.ExpectKeys({"front", "rear", "half_track", "width", "lambda"});
   RakeDef def;
-  def.front = NumberOr(rake, "front", def.front, Positive());
-  def.rear = NumberOr(rake, "rear", def.rear, Positive());
-  def.half_track = NumberOr(rake, "half_track", def.half_track, Positive());
-  def.width = NumberOr(rake, "width", def.width, Positive());
-  def.lambda = NumberOr(rake, "lambda", def.lambda, AtLeast(1.0));
+  def.front = NumberOr(rake, "front", def.front, PositiveUpTo(kMaxRobotPart));
+  def.rear = NumberOr(rake, "rear", def.rear, PositiveUpTo(kMaxRobotPart));
+  def.half_track = NumberOr(rake, "half_track", def.half_track, PositiveUpTo(kMaxRobotPart));
+  def.width = NumberOr(rake, "width", def.width, PositiveUpTo(kMaxRobotPart));
+  def.lambda = NumberOr(rake, "lambda", def.lambda, Between(1.0, true, kMaxLambda, true));
   if (def.width < 2.0 * def.half_track) {
     // Report at whichever of the two the file gives (width first).
     const std::optional<Field> width = rake.Optional("width");
@@ -35,9 +38,9 @@ ChainDef ParseRobot(const Field& robot) {
     def.rakes = static_cast<int>(rakes->Integer(1, 1000));
   }
   if (const std::optional<Field> rake = robot.Optional("rake")) def.rake = ParseRake(*rake);
-  def.hitch_spacing = NumberOr(robot, "hitch_spacing", def.hitch_spacing, Positive());
-  def.speed = NumberOr(robot, "speed", def.speed, Positive());
-  def.turn_rate = DegreesOr(robot, "turn_rate_deg", def.turn_rate, Positive());
+  def.hitch_spacing = NumberOr(robot, "hitch_spacing", def.hitch_spacing, PositiveUpTo(kMaxRobotPart));
+  def.speed = NumberOr(robot, "speed", def.speed, PositiveUpTo(kMaxSpeed));
+  def.turn_rate = DegreesOr(robot, "turn_rate_deg", def.turn_rate, PositiveUpTo(kMaxTurnRateDeg));
   def.max_joint_angle =
       DegreesOr(robot, "max_joint_angle_deg", def.max_joint_angle, Between(0, false, 180, true));
   return def;
@@ -54,14 +57,21 @@ RangeSensorDef ParseSensor(const Field& sensor) {
     const Field& at = increment ? *increment : *sensor.Optional("fov_deg");
     at.Fail("angle_increment_deg must be <= fov_deg");
   }
-  def.range_min = NumberOr(sensor, "range_min", def.range_min, AtLeast(0.0));
-  def.range_max = NumberOr(sensor, "range_max", def.range_max, Positive());
+  if (std::round(def.fov / def.angle_increment) + 1.0 > kMaxBeamsPerScan) {
+    const std::optional<Field> increment = sensor.Optional("angle_increment_deg");
+    const Field& at = increment ? *increment : *sensor.Optional("fov_deg");
+    at.Fail("fov_deg / angle_increment_deg gives " +
+            FormatNumber(std::round(def.fov / def.angle_increment) + 1.0) +
+            " beams per scan, more than the " + FormatNumber(kMaxBeamsPerScan) + " allowed");
+  }
+  def.range_min = NumberOr(sensor, "range_min", def.range_min, NonNegativeUpTo(kMaxSensorRange));
+  def.range_max = NumberOr(sensor, "range_max", def.range_max, PositiveUpTo(kMaxSensorRange));
   if (!(def.range_min < def.range_max)) {
     const std::optional<Field> range_min = sensor.Optional("range_min");
     const Field& at = range_min ? *range_min : *sensor.Optional("range_max");
     at.Fail("range_min must be < range_max");
   }
-  def.noise_stddev = NumberOr(sensor, "noise_stddev", def.noise_stddev, AtLeast(0.0));
+  def.noise_stddev = NumberOr(sensor, "noise_stddev", def.noise_stddev, NonNegativeUpTo(kMaxNoise));
   def.pan_limit = DegreesOr(sensor, "pan_limit_deg", def.pan_limit, Between(0, true, 180, true));
   return def;
 }

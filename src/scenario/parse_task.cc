@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "scenario/parse.h"
+#include "scenario/ranges.h"
 
 namespace centibug::scenario_internal {
 
@@ -12,11 +13,13 @@ TaskFields ParseTask(const Field& task, ScenarioDef* def) {
   task.ExpectKeys({"start", "goal", "goal_tolerance"});
   const Field start = task.Required("start");
   start.ExpectKeys({"x", "y", "heading_deg"});
-  def->start.position = Vec2{start.Required("x").Number(), start.Required("y").Number()};
-  def->start.heading = DegreesOr(start, "heading_deg", 0.0, Limits{});
+  def->start.position = Vec2{start.Required("x").Number(CoordinateRange()),
+                              start.Required("y").Number(CoordinateRange())};
+  def->start.heading = HeadingOr(start, "heading_deg", 0.0);
   const Field goal = task.Required("goal");
-  def->goal = goal.Point();
-  def->goal_tolerance = NumberOr(task, "goal_tolerance", def->goal_tolerance, Positive());
+  def->goal = Position(goal);
+  def->goal_tolerance =
+      NumberOr(task, "goal_tolerance", def->goal_tolerance, PositiveUpTo(kMaxGoalTolerance));
   return TaskFields{start, goal};
 }
 
@@ -66,11 +69,11 @@ PlannerSpec ParsePlanner(const std::optional<Field>& planner) {
 
 void ParseSim(const Field& sim, ScenarioDef* def) {
   sim.ExpectKeys({"dt", "max_time", "max_steps", "seed", "stop_on_collision", "scan_record_every"});
-  def->dt = NumberOr(sim, "dt", def->dt, Positive());
+  def->dt = NumberOr(sim, "dt", def->dt, PositiveUpTo(kMaxStep));
   SimConfig& config = def->sim;
-  config.max_time = NumberOr(sim, "max_time", config.max_time, Positive());
+  config.max_time = NumberOr(sim, "max_time", config.max_time, PositiveUpTo(kMaxTime));
   if (const std::optional<Field> max_steps = sim.Optional("max_steps")) {
-    config.max_steps = max_steps->Integer(1, std::numeric_limits<std::int64_t>::max());
+    config.max_steps = max_steps->Integer(1, kMaxSteps);
   }
   if (const std::optional<Field> seed = sim.Optional("seed")) {
     config.seed = seed->NonNegativeInteger();

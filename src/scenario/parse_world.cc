@@ -9,6 +9,7 @@
 
 #include "centibug/errors.h"
 #include "scenario/parse.h"
+#include "scenario/ranges.h"
 
 namespace centibug::scenario_internal {
 
@@ -18,12 +19,13 @@ Vec2 PositiveSize(const Field& field) {
     field.Fail("length and width must be > 0, got [" + field.Items()[0].String() + ", " +
                field.Items()[1].String() + "]");
   }
+  for (const Field& item : field.Items()) item.Number(PositiveUpTo(kMaxObstacleSize));
   return size;
 }
 
 Polygon ParsePolygonVertices(const Field& vertices) {
   Polygon polygon;
-  for (const Field& vertex : vertices.Items()) polygon.vertices.push_back(vertex.Point());
+  for (const Field& vertex : vertices.Items()) polygon.vertices.push_back(Position(vertex));
   if (polygon.vertices.size() < 3) {
     vertices.Fail("a polygon needs at least 3 vertices, got " +
                   std::to_string(polygon.vertices.size()));
@@ -57,9 +59,9 @@ namespace {
 
 ObstacleDef ParseRectangle(const Field& obstacle) {
   obstacle.ExpectKeys({"type", "center", "size", "heading_deg"});
-  const Vec2 center = obstacle.Required("center").Point();
+  const Vec2 center = Position(obstacle.Required("center"));
   const Vec2 size = PositiveSize(obstacle.Required("size"));
-  const double heading = DegreesOr(obstacle, "heading_deg", 0.0, Limits{});
+  const double heading = HeadingOr(obstacle, "heading_deg", 0.0);
   return ObstacleDef{"rectangle", MakeRectangle(Pose2{center, heading}, size.x, size.y)};
 }
 
@@ -70,8 +72,8 @@ ObstacleDef ParsePolygon(const Field& obstacle) {
 
 ObstacleDef ParseCircle(const Field& obstacle) {
   obstacle.ExpectKeys({"type", "center", "radius"});
-  const Vec2 center = obstacle.Required("center").Point();
-  const double radius = obstacle.Required("radius").Number(Positive());
+  const Vec2 center = Position(obstacle.Required("center"));
+  const double radius = obstacle.Required("radius").Number(PositiveUpTo(kMaxObstacleSize));
   return ObstacleDef{"circle", Circle{center, radius}};
 }
 
@@ -100,9 +102,9 @@ MapDef ParseMap(const Field& map, const std::string& base_dir, const LoadOptions
   def.resolved = ExistingFile(file, base_dir, options, "map");
   try {
     if (def.type == "movingai") {
-      const double cell_size = map.Required("cell_size").Number(Positive());
+      const double cell_size = map.Required("cell_size").Number(PositiveUpTo(kMaxCellSize));
       const std::optional<Field> origin = map.Optional("origin");
-      def.grid = LoadMovingAiMap(def.resolved, cell_size, origin ? origin->Point() : Vec2{});
+      def.grid = LoadMovingAiMap(def.resolved, cell_size, origin ? Position(*origin) : Vec2{});
     } else {
       const std::optional<Field> unknown = map.Optional("unknown_is_occupied");
       def.grid = LoadRosMap(def.resolved, unknown ? unknown->Bool() : false);

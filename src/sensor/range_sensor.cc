@@ -12,8 +12,6 @@ namespace centibug {
 namespace {
 
 constexpr double kNoReturn = std::numeric_limits<double>::infinity();
-// Beyond any sensible scan; guards the int conversion against absurd definitions.
-constexpr double kMaxBeams = 1e6;
 
 }  // namespace
 
@@ -25,7 +23,7 @@ int BeamCount(const RangeSensorDef& def) {
     throw InputError("", 0, "sensor.fov", "must be finite and >= 0");
   }
   const double beams = std::round(def.fov / def.angle_increment) + 1.0;
-  if (beams > kMaxBeams) {
+  if (beams > kMaxBeamsPerScan) {
     throw InputError("", 0, "sensor.angle_increment", "too many beams for the field of view");
   }
   return static_cast<int>(beams);

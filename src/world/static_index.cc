@@ -12,6 +12,21 @@ constexpr double kCellMargin = 1e-6;
 // Cells per axis at most: bounds memory for worlds of a few huge shapes.
 constexpr int kMaxCellsPerAxis = 2048;
 
+// Cell entries per box on average at most (see Build).
+constexpr double kMaxEntriesPerBox = 8.0;
+
+// How many (box, cell) entries a grid of square cells of `cell_size` would hold, at most.
+double EstimatedEntries(const std::vector<Aabb>& boxes, const std::vector<int>& kept,
+                        double cell_size) {
+  double entries = 0.0;
+  for (const int i : kept) {
+    const Aabb& b = boxes[static_cast<std::size_t>(i)];
+    entries += (std::floor((b.max.x - b.min.x) / cell_size) + 2.0) *
+               (std::floor((b.max.y - b.min.y) / cell_size) + 2.0);
+  }
+  return entries;
+}
+
 }  // namespace
 
 int StaticIndex::ColOf(double x) const {
@@ -55,6 +70,13 @@ void StaticIndex::Build(const std::vector<Aabb>& boxes) {
   // About one shape per cell: a query then looks at O(1) shapes per cell it crosses.
   cell_size_ = std::sqrt(width * height / static_cast<double>(kept.size()));
   cell_size_ = std::max({cell_size_, width / kMaxCellsPerAxis, height / kMaxCellsPerAxis});
+  // Boxes much larger than a cell (or many coincident ones) would be entered into many cells
+  // each: grow the cells until the entries stay linear in the number of boxes.
+  const double max_entries = kMaxEntriesPerBox * static_cast<double>(kept.size());
+  while (cell_size_ < std::max(width, height) &&
+         EstimatedEntries(boxes, kept, cell_size_) > max_entries) {
+    cell_size_ *= 2.0;
+  }
   cols_ = std::max(1, static_cast<int>(std::ceil(width / cell_size_)));
   rows_ = std::max(1, static_cast<int>(std::ceil(height / cell_size_)));
   cols_ = std::min(cols_, kMaxCellsPerAxis);

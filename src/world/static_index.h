@@ -19,6 +19,8 @@ class StaticIndex {
   /// Indexes boxes[i] under the value i. Replaces any previous contents.
   void Build(const std::vector<Aabb>& boxes);
   std::size_t size() const { return count_; }
+  /// (box, cell) entries held: linear in size() whatever the boxes (tests check it).
+  std::size_t entries() const { return values_.size(); }
 
   /// Every indexed value whose box may overlap `box`, ascending, each once.
   void Candidates(const Aabb& box, std::vector<int>* out) const;

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <stdexcept>
 #include <limits>
+#include <stdexcept>
+#include <string>
+#include <variant>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -160,7 +162,31 @@ const World::IndexCache& World::Index() const {
   return *index_;
 }
 
+namespace {
+
+bool IsFinitePoint(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+bool IsFiniteShape(const Shape& shape) {
+  if (const auto* circle = std::get_if<Circle>(&shape)) {
+    return IsFinitePoint(circle->center) && std::isfinite(circle->radius);
+  }
+  const auto& polygon = std::get<Polygon>(shape);
+  return std::all_of(polygon.vertices.begin(), polygon.vertices.end(), IsFinitePoint);
+}
+
+// Loaders keep every number finite and in range; a shape that still is not finite is a bug
+// upstream, and leaving it out of the index would make an obstacle silently vanish.
+void RequireFinite(const Shape& shape, const char* where) {
+  if (!IsFiniteShape(shape)) {
+    throw std::logic_error(std::string("internal error: World::") + where +
+                           ": a shape with non-finite coordinates");
+  }
+}
+
+}  // namespace
+
 int World::AddStatic(Shape shape) {
+  RequireFinite(shape, "AddStatic");
   const int id = next_id_++;
   if (!index_) index_ = std::make_unique<IndexCache>();
   index_->valid.store(false, std::memory_order_relaxed);
@@ -171,6 +197,7 @@ int World::AddStatic(Shape shape) {
 }
 
 int World::AddMoving(Shape local_shape, std::shared_ptr<const ObstacleMotion> motion) {
+  RequireFinite(local_shape, "AddMoving");
   const int id = next_id_++;
   moving_.push_back(Moving{id, std::move(local_shape), std::move(motion)});
   return id;

@@ -1,16 +1,23 @@
-#include "scenario/yaml_reader.h"
+#include "yaml/strict_yaml.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
+#include <algorithm>
 #include <charconv>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "centibug/errors.h"
 
-namespace centibug::scenario_internal {
+namespace centibug::strict_yaml {
 std::string FormatNumber(double value) {
   char buffer[64];
   auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
@@ -75,6 +82,24 @@ bool WithinLimits(double value, const Limits& limits) {
   return true;
 }
 
+// yaml-cpp tags a plain scalar "?", a quoted one "!", and an explicitly tagged one with the
+// resolved tag. A number or a boolean must be written plain (or with its own core-schema
+// tag): `!!str 5` and `"5"` are strings, whatever they look like.
+constexpr const char* kStrTag = "tag:yaml.org,2002:str";
+constexpr const char* kFloatTag = "tag:yaml.org,2002:float";
+constexpr const char* kIntTag = "tag:yaml.org,2002:int";
+constexpr const char* kBoolTag = "tag:yaml.org,2002:bool";
+
+bool IsUntagged(const YAML::Node& node) { return node.Tag() == "?" || node.Tag().empty(); }
+
+bool HasTag(const YAML::Node& node, std::initializer_list<const char*> allowed) {
+  if (IsUntagged(node)) return true;
+  for (const char* tag : allowed) {
+    if (node.Tag() == tag) return true;
+  }
+  return false;
+}
+
 int LineOf(const YAML::Node& node, int fallback) {
   const YAML::Mark mark = node.Mark();
   return mark.is_null() ? fallback : mark.line + 1;
@@ -110,8 +135,9 @@ std::string Field::KindName() const {
   if (node_.IsSequence()) return "a list";
   if (node_.IsMap()) return "a mapping";
   // yaml-cpp tags quoted scalars "!" and plain ones "?".
-  if (node_.Tag() == "!") return "the string '" + node_.Scalar() + "'";
-  return "'" + node_.Scalar() + "'";
+  if (node_.Tag() == "!") return "the string '" + ClipValue(node_.Scalar()) + "'";
+  if (!IsUntagged(node_)) return "'" + ClipValue(node_.Scalar()) + "' tagged " + node_.Tag();
+  return "'" + ClipValue(node_.Scalar()) + "'";
 }
 
 Field Field::Child(const YAML::Node& key, const YAML::Node& value) const {
@@ -131,7 +157,7 @@ std::vector<std::pair<std::string, Field>> Field::Entries() const {
     Field value = Child(it->first, it->second);
     if (!seen.insert(it->first.Scalar()).second) {
       throw InputError(file_, value.fallback_line_, value.path(),
-                       "duplicate key '" + it->first.Scalar() + "'");
+                       "duplicate key '" + ClipValue(it->first.Scalar()) + "'");
     }
     entries.emplace_back(it->first.Scalar(), std::move(value));
   }
@@ -150,7 +176,7 @@ void Field::ExpectKeys(std::initializer_list<const char*> allowed) const {
         expected += (expected.empty() ? "" : ", ") + std::string(name);
       }
       throw InputError(file_, key_line, value.path(),
-                       "unknown key '" + key + "' (expected one of: " + expected + ")");
+                       "unknown key '" + ClipValue(key) + "' (expected one of: " + expected + ")");
     }
   }
 }
@@ -185,12 +211,16 @@ std::vector<Field> Field::Items() const {
 }
 
 std::string Field::String() const {
-  if (!node_.IsScalar()) Fail("expected a string, got " + KindName());
+  if (!node_.IsScalar() || !(IsUntagged(node_) || node_.Tag() == "!" || node_.Tag() == kStrTag)) {
+    Fail("expected a string, got " + KindName());
+  }
   return node_.Scalar();
 }
 
 double Field::Number() const {
-  if (!node_.IsScalar() || node_.Tag() == "!") Fail("expected a number, got " + KindName());
+  if (!node_.IsScalar() || !HasTag(node_, {kFloatTag, kIntTag})) {
+    Fail("expected a number, got " + KindName());
+  }
   const std::optional<double> value = ParseDouble(node_.Scalar());
   if (!value) Fail("expected a number, got " + KindName());
   if (!std::isfinite(*value)) Fail("expected a finite number, got " + KindName());
@@ -199,12 +229,14 @@ double Field::Number() const {
 
 double Field::Number(const Limits& limits) const {
   const double value = Number();
-  if (!WithinLimits(value, limits)) Fail(DescribeLimits(limits) + ", got " + node_.Scalar());
+  if (!WithinLimits(value, limits)) {
+    Fail(DescribeLimits(limits) + ", got " + ClipValue(node_.Scalar()));
+  }
   return value;
 }
 
 std::int64_t Field::Integer(std::int64_t min, std::int64_t max) const {
-  if (!node_.IsScalar() || node_.Tag() == "!") Fail("expected an integer, got " + KindName());
+  if (!node_.IsScalar() || !HasTag(node_, {kIntTag})) Fail("expected an integer, got " + KindName());
   bool out_of_range = false;
   const std::optional<std::int64_t> value = ParseInt<std::int64_t>(node_.Scalar(), &out_of_range);
   if (!value && !out_of_range) Fail("expected an integer, got " + KindName());
@@ -212,23 +244,25 @@ std::int64_t Field::Integer(std::int64_t min, std::int64_t max) const {
   const std::string range =
       has_max ? "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]"
               : "must be >= " + std::to_string(min);
-  if (!value || *value < min || *value > max) Fail(range + ", got " + node_.Scalar());
+  if (!value || *value < min || *value > max) Fail(range + ", got " + ClipValue(node_.Scalar()));
   return *value;
 }
 
 std::uint64_t Field::NonNegativeInteger() const {
-  if (!node_.IsScalar() || node_.Tag() == "!") {
+  if (!node_.IsScalar() || !HasTag(node_, {kIntTag})) {
     Fail("expected a non-negative integer, got " + KindName());
   }
   bool out_of_range = false;
   const std::optional<std::uint64_t> value = ParseInt<std::uint64_t>(node_.Scalar(), &out_of_range);
-  if (out_of_range) Fail("is out of range (at most 18446744073709551615), got " + node_.Scalar());
+  if (out_of_range) {
+    Fail("is out of range (at most 18446744073709551615), got " + ClipValue(node_.Scalar()));
+  }
   if (!value) Fail("expected a non-negative integer, got " + KindName());
   return *value;
 }
 
 bool Field::IsBoolLiteral() const {
-  if (!node_.IsScalar() || node_.Tag() == "!") return false;
+  if (!node_.IsScalar() || !HasTag(node_, {kBoolTag})) return false;
   const std::string& s = node_.Scalar();
   return s == "true" || s == "True" || s == "TRUE" || s == "false" || s == "False" || s == "FALSE";
 }
@@ -253,13 +287,92 @@ Field RootField(const YAML::Node& root, const std::string& file) {
   return Field(root, "", file, 1);
 }
 
+namespace {
+
+// YAML counts CR, LF and CRLF as line breaks; yaml-cpp counts only LF, so a file saved with
+// old Mac line ends would be one long line in every message.
+std::string WithLfLineEnds(const std::string& text) {
+  if (text.find('\r') == std::string::npos) return text;
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') {
+      out += text[i];
+    } else if (i + 1 >= text.size() || text[i + 1] != '\n') {
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+// A first pass over the parser's events: counts documents and finds aliases, which the
+// node API hides (an alias is the same node as its anchor).
+class StructureCheck : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  int second_document_line = 0;
+  int alias_line = 0;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second_document_line = mark.line + 1;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    if (alias_line == 0) alias_line = mark.line + 1;
+  }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
 YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_name) {
+  if (yaml_text.size() > kMaxYamlBytes) {
+    throw InputError(source_name, 0, "",
+                     "the file is " + std::to_string(yaml_text.size()) + " bytes, more than the " +
+                         std::to_string(kMaxYamlBytes) + " a YAML input may have");
+  }
+  if (yaml_text.find('\0') != std::string::npos) {
+    throw InputError(source_name, 1 + static_cast<int>(std::count(
+                                          yaml_text.begin(),
+                                          yaml_text.begin() + static_cast<std::ptrdiff_t>(
+                                                                  yaml_text.find('\0')),
+                                          '\n')),
+                     "", "the file holds a NUL byte (not a text file)");
+  }
+  const std::string text = WithLfLineEnds(yaml_text);
+  YAML::Node root;
   try {
-    return YAML::Load(yaml_text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    StructureCheck check;
+    while (parser.HandleNextDocument(check)) {
+    }
+    if (check.documents > 1) {
+      // Everything after the first document would otherwise be ignored unchecked.
+      throw InputError(source_name, check.second_document_line, "",
+                       "the file holds more than one YAML document (a second '---'); put "
+                       "everything in one document");
+    }
+    if (check.alias_line > 0) {
+      // An alias repeats a whole subtree without its text: work would no longer follow the
+      // size of the file, and the error lines would point at the anchor.
+      throw InputError(source_name, check.alias_line, "",
+                       "YAML aliases (*name) are not supported; write the value out");
+    }
+    root = YAML::Load(text);
   } catch (const YAML::Exception& error) {
     throw InputError(source_name, error.mark.is_null() ? 0 : error.mark.line + 1, "",
                      "YAML syntax error: " + error.msg);
   }
+  return root;
 }
 
 double NumberOr(const Field& map, const std::string& key, double fallback, const Limits& limits) {
@@ -273,4 +386,4 @@ double DegreesOr(const Field& map, const std::string& key, double fallback_rad,
   return field ? DegToRad(field->Number(limits_deg)) : fallback_rad;
 }
 
-}  // namespace centibug::scenario_internal
+}  // namespace centibug::strict_yaml

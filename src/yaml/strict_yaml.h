@@ -1,10 +1,12 @@
-// Typed, strict access to a parsed YAML tree for the scenario loader. Every accessor knows
+// Typed, strict access to a parsed YAML tree for every YAML input (scenarios, suites, ROS
+// map descriptions). Every accessor knows
 // the file, the 1-based line and the field path (`world.obstacles[2].size`) of its node, so
 // that every complaint becomes an InputError pointing at the exact place.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
@@ -13,7 +15,7 @@
 
 #include "centibug/geometry.h"
 
-namespace centibug::scenario_internal {
+namespace centibug::strict_yaml {
 
 /// Allowed interval for a number; an empty bound is unbounded.
 struct Limits {
@@ -78,7 +80,13 @@ class Field {
 /// Shortest text that reads back as `value` (for messages).
 std::string FormatNumber(double value);
 
-/// Parses YAML text; a syntax error becomes InputError(source_name, line, "", message).
+/// The largest YAML input read (64 MiB): scenarios and suites are small; bulk data such as
+/// pedestrian tracks and maps live in their own files.
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{64} << 20;
+
+/// Parses one YAML document; a syntax error, a second document, an alias, a NUL byte or an
+/// input over kMaxYamlBytes becomes InputError(source_name, line, "", message). CR and CRLF
+/// line ends count as line breaks.
 YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_name);
 
 /// Root field of a document.
@@ -90,4 +98,4 @@ double NumberOr(const Field& map, const std::string& key, double fallback, const
 double DegreesOr(const Field& map, const std::string& key, double fallback_rad,
                  const Limits& limits_deg);
 
-}  // namespace centibug::scenario_internal
+}  // namespace centibug::strict_yaml

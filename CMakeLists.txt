@@ -125,7 +125,7 @@ if(CENTIBUG_TESTS)
       PROPERTIES ENVIRONMENT "CENTIBUG_DATA=${CENTIBUG_DATA_DIR}")
   endforeach()
   # Tests that run the `centibug` binary need it built first.
-  foreach(cli_test_name cli_test bench_cli_test)
+  foreach(cli_test_name cli_test bench_cli_test hostile_cli_test)
     if(TARGET ${cli_test_name})
       add_dependencies(${cli_test_name} centibug_cli)
     endif()

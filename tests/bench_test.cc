@@ -3,6 +3,7 @@
 #include "centibug/bench.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -473,6 +474,49 @@ TEST(BenchRuns, DumpFilesAreOnePerRunEvenForLookAlikePlannerNames) {
   // Each file is its own run's: the planner entries differ only by name, so compare headers.
   EXPECT_NE(ReadText(dir / "0__open_field__a_b__s1.yaml").find("x a/b x"), std::string::npos);
   EXPECT_NE(ReadText(dir / "1__open_field__a_b__s1.yaml").find("x a_b x"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// Issue 14 row 8: a dump is a scenario file that loads again, whatever its name holds
+// (YAML punctuation, quotes, '#'); a name with a line break is refused when loading.
+TEST(BenchRuns, DumpFilesLoadBackWhateverTheScenarioIsNamed) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "bench_test_dump_names";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string name = "a: b # 'c' \"d\" [e] {f} & *g !h |i >j %k @l";
+  {
+    std::ofstream scenario(dir / "odd.yaml");
+    YAML::Emitter out;
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << name << YAML::EndMap;
+    scenario << out.c_str() << "\ntask: {start: {x: 0, y: 0}, goal: [1, 0]}\n";
+  }
+  const Suite suite = Parse("scenarios: [\"" + (dir / "odd.yaml").string() +
+                            "\"]\nplanners: [mcsb]\nlimits: {max_time_s: 5}\n");
+  ASSERT_EQ(suite.cases.size(), 1u);
+  EXPECT_EQ(suite.cases[0].name, name);
+  RunnerOptions options;
+  options.jobs = 1;
+  options.dump_dir = (dir / "dumps").string();
+  std::vector<std::string> dump_errors;
+  RunSuite(suite, PlanRuns(suite), options, &dump_errors);
+  EXPECT_TRUE(dump_errors.empty());
+  int dumps = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "dumps")) {
+    ++dumps;
+    EXPECT_EQ(LoadScenario(entry.path().string()).name, name) << entry.path();
+  }
+  EXPECT_EQ(dumps, 1);
+
+  std::ofstream(dir / "newline.yaml") << "name: \"two\\nlines\"\n"
+                                      << "task: {start: {x: 0, y: 0}, goal: [1, 0]}\n";
+  try {
+    Parse("scenarios: [\"" + (dir / "newline.yaml").string() + "\"]\nplanners: [mcsb]\n");
+    ADD_FAILURE() << "a name with a line break was accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.line(), 1) << error.what();
+    EXPECT_EQ(error.field(), "name") << error.what();
+  }
   fs::remove_all(dir);
 }
 

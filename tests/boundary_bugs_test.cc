@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct Case {
   std::string scene;
   Outcome outcome;
 };
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.planner << " on " << c.scene << " -> " << OutcomeName(c.outcome);
+}
 
 std::string Name(const testing::TestParamInfo<Case>& info) {
   return info.param.planner + "_" + info.param.scene;

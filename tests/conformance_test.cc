@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <ostream>
 #include <string>
 
 #include "centibug/errors.h"
@@ -26,6 +27,11 @@ struct Expectation {
   Outcome outcome;
   std::int64_t max_steps;  // a generous bound on how long the scene may take
 };
+
+// What ctest lists next to the test name (gtest would print the struct's raw bytes).
+void PrintTo(const Expectation& e, std::ostream* os) {
+  *os << e.scene << " -> " << OutcomeName(e.outcome);
+}
 
 const Expectation kTable[] = {
     {"open_field", Outcome::kReached, 1000},    {"long_wall", Outcome::kReached, 3000},

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "centibug/bench.h"
 #include "centibug/errors.h"
 #include "centibug/scenario.h"
 #include "centibug/world.h"
@@ -48,13 +49,11 @@ void ExpectError(const std::string& text, int line, const std::string& field,
 TEST(HostileInput, HugeStartHeadingIsAnErrorAtItsLine) {
   ExpectError("task:\n  start: {x: 0, y: 0, heading_deg: 1e308}\n  goal: [3, 0]\n", 2,
               "task.start.heading_deg", "must be in [-360, 360]");
-  const ScenarioDef def =
-      ParseScenario("task:\n  start: {x: 0, y: 0, heading_deg: 270}\n  goal: [3, 0]\n", "h.yaml",
-                    ".");
+  const ScenarioDef def = ParseScenario(
+      "task:\n  start: {x: 0, y: 0, heading_deg: 270}\n  goal: [3, 0]\n", "h.yaml", ".");
   EXPECT_DOUBLE_EQ(def.start.heading, -kPi / 2.0);  // reduced, not wrapped around twice
-  const ScenarioDef same =
-      ParseScenario("task:\n  start: {x: 0, y: 0, heading_deg: 90}\n  goal: [3, 0]\n", "h.yaml",
-                    ".");
+  const ScenarioDef same = ParseScenario(
+      "task:\n  start: {x: 0, y: 0, heading_deg: 90}\n  goal: [3, 0]\n", "h.yaml", ".");
   EXPECT_EQ(same.start.heading, DegToRad(90.0));  // in-range values bit for bit as before
 }
 
@@ -88,8 +87,9 @@ TEST(HostileInput, NearOverflowValuesAreRejected) {
               4, "world.obstacles[0].vertices[1][0]", "must be in [-1e+05, 1e+05]");
   ExpectError("task:\n  start: {x: 0, y: 0}\n  goal: [1e308, 0]\n", 3, "task.goal[0]",
               "must be in [-1e+05, 1e+05]");
-  ExpectError(std::string(kTask) + "world:\n  obstacles:\n"
-                                   "    - {type: circle, center: [5, 5], radius: 1e300}\n",
+  ExpectError(std::string(kTask) +
+                  "world:\n  obstacles:\n"
+                  "    - {type: circle, center: [5, 5], radius: 1e300}\n",
               4, "world.obstacles[0].radius", "must be in (0, 10000]");
   ExpectError(std::string(kTask) +
                   "world:\n  moving:\n    - shape: {type: circle, radius: 0.1}\n"
@@ -165,8 +165,8 @@ TEST(HostileInput, EveryScenarioErrorHasAPlace) {
 }
 
 TEST(HostileInput, CrOnlyAndCrLfLineEndsCountLines) {
-  ExpectError("task: {start: {x: 0, y: 0}, goal: [3, 0]}\rrobot:\r  speed: -1\r", 3,
-              "robot.speed", "must be in (0, 100]");
+  ExpectError("task: {start: {x: 0, y: 0}, goal: [3, 0]}\rrobot:\r  speed: -1\r", 3, "robot.speed",
+              "must be in (0, 100]");
   ExpectError("task: {start: {x: 0, y: 0}, goal: [3, 0]}\r\nrobot:\r\n  speed: -1\r\n", 3,
               "robot.speed", "must be in (0, 100]");
 }
@@ -217,6 +217,47 @@ TEST(HostileInput, AliasesAreRejected) {
 
 TEST(HostileInput, NulBytesAreRejected) {
   ExpectError(std::string(kTask) + std::string("name: a\0b\n", 10), 2, "", "NUL byte");
+}
+
+// Row 10 (suites): "the suite is empty" and "two scenarios are both named" had no line.
+TEST(HostileInput, SuiteErrorsHaveAPlace) {
+  const auto suite_error = [](const std::string& text) {
+    try {
+      bench::ParseSuite(text, "hostile_suite.yaml", CENTIBUG_SOURCE_DIR "/suites");
+    } catch (const InputError& error) {
+      return error;
+    }
+    ADD_FAILURE() << "accepted:\n" << text;
+    return InputError("", 0, "", "");
+  };
+  EXPECT_EQ(suite_error("").line(), 1);
+  EXPECT_EQ(suite_error("# nothing\n").line(), 1);
+  const InputError twice = suite_error(
+      "planners: [mcsb]\nscenarios:\n  - ../scenarios/open_field.yaml\n"
+      "  - ../scenarios/open_field.yaml\n");
+  EXPECT_EQ(twice.file(), "hostile_suite.yaml");
+  EXPECT_EQ(twice.line(), 4) << twice.what();
+  EXPECT_EQ(twice.field(), "scenarios[1]") << twice.what();
+  EXPECT_NE(twice.message().find("both named 'open_field'"), std::string::npos);
+}
+
+// Row 11: a suite listing a file that is no scenario (/etc/passwd) printed that file whole.
+TEST(HostileInput, ASuiteNamingANonScenarioFileDoesNotPrintIt) {
+  const fs::path dir = fs::temp_directory_path() / "centibug_hostile_text";
+  fs::create_directories(dir);
+  std::string text;
+  for (int i = 0; i < 200; ++i)
+    text += "root:x:0:0:root:/root:/bin/bash line " + std::to_string(i) + "\n";
+  std::ofstream(dir / "passwd") << text;
+  try {
+    bench::ParseSuite("planners: [mcsb]\nscenarios: [\"" + (dir / "passwd").string() + "\"]\n",
+                      "s.yaml", ".");
+    ADD_FAILURE() << "a text file was taken as a scenario";
+  } catch (const InputError& error) {
+    EXPECT_LT(std::string(error.what()).size(), 400u) << error.what();
+    EXPECT_EQ(error.file(), (dir / "passwd").string());
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "centibug/metrics.h"
@@ -59,6 +60,8 @@ struct Case {
   std::string planner;
   std::string scene;
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.planner << " on " << c.scene; }
 
 std::vector<Case> AllCases() {
   std::vector<Case> cases;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -525,6 +526,8 @@ struct BadFile {
   const char* field;
   const char* message;  ///< a part of the message
 };
+
+void PrintTo(const BadFile& bad, std::ostream* os) { *os << bad.file << ":" << bad.line; }
 
 class BadFiles : public testing::TestWithParam<BadFile> {};
 

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -116,6 +117,22 @@ std::string Clock(double seconds) {
   return fmt::format("{}:{:02}", total / 60, total % 60);
 }
 
+// While a large suite loads (its generated worlds are built and validated one by one): a
+// line every 5 s, so that nothing is silent for minutes.
+bench::SuiteLoadProgress LoadProgress(bool quiet) {
+  if (quiet) return nullptr;
+  const auto start = std::chrono::steady_clock::now();
+  auto last_line = std::make_shared<double>(0.0);
+  return [start, last_line](std::size_t cases) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (elapsed - *last_line < 5.0) return;
+    *last_line = elapsed;
+    fmt::print(stderr, "loading the suite: {} scenarios built, {}\n", cases, Clock(elapsed));
+    std::fflush(stderr);
+  };
+}
+
 std::function<void(std::size_t, std::size_t, double)> ProgressBar(bool quiet) {
   if (quiet) return nullptr;
   const bool tty = isatty(fileno(stderr)) != 0;
@@ -215,7 +232,7 @@ int Execute(const BenchOptions& options) {
     }
     if (options.jobs < 0) throw InputError("<command line>", 0, "--jobs", "must be >= 1");
     ParseShard(options.shard, &shard_k, &shard_n);
-    suite = bench::LoadSuite(options.suite_path, load);
+    suite = bench::LoadSuite(options.suite_path, load, LoadProgress(options.quiet));
     runs = bench::PlanRuns(suite, shard_k, shard_n);
   } catch (const std::exception& e) {  // InputError, or e.g. a filesystem or YAML error
     fmt::print(stderr, "error: {}\n", e.what());
@@ -240,7 +257,9 @@ int Execute(const BenchOptions& options) {
                shard_n > 1 ? fmt::format(" (shard {}/{}: {})", shard_k, shard_n, runs.size()) : "",
                jobs);
     if (!suite.skipped.empty()) {
-      fmt::print(stderr, "skipped {} MovingAI rows (see summary.md)\n", suite.skipped.size());
+      fmt::print(stderr, "skipped {} MovingAI rows ({})\n", suite.skipped.size(),
+                 options.dry_run ? "a run lists them in skipped.csv and summary.md"
+                                 : "see skipped.csv and summary.md");
     }
   }
   if (options.dry_run) return kExitOk;
@@ -306,7 +325,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   command->add_option("--out", options->out_dir,
                       "Output folder (default bench-out/<suite name>, with -shard-K-of-N)");
   command->add_option("--jobs,-j", options->jobs, "Worker threads (default: hardware threads)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, bench::kMaxJobs));
   command->add_option("--shard", options->shard,
                       "Run only shard K of N (runs whose index % N == K - 1), e.g. 2/8");
   command

@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include "centibug/errors.h"
 #include "commands.h"
 
 // CMakeLists.txt defines CENTIBUG_VERSION from project(VERSION): the one place it is kept.
@@ -30,6 +31,22 @@ int main(int argc, char** argv) {
   centibug::cli::AddOptimalCommand(app, &exit_code);
   centibug::cli::AddBenchCommand(app, &exit_code);
   centibug::cli::AddCompareCommand(app, &exit_code);
+
+  // CLI11 would answer an unknown subcommand with "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string name = argv[1];
+    std::string known;
+    bool found = false;
+    for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+      found = found || command->get_name() == name;
+      known += (known.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!found) {
+      std::fprintf(stderr, "error: unknown subcommand '%s' (expected one of: %s)\n",
+                   centibug::ClipValue(name).c_str(), known.c_str());
+      return centibug::cli::kExitBadInput;
+    }
+  }
 
   try {
     app.parse(argc, argv);

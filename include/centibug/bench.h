@@ -69,10 +69,16 @@ struct Suite {
 /// Reads and expands a suite file: globs, generators and MovingAI rows become cases, and
 /// every case is parsed once with ParseScenario. Throws InputError (file:line:field) for
 /// unknown keys, wrong types, bad values, duplicate names and cases that fail validation.
-Suite LoadSuite(const std::string& path, const LoadOptions& options = {});
+/// `progress`, when given, is called with the number of cases built so far every
+/// kLoadProgressEvery cases (a suite of 100,000 generated worlds takes minutes to load).
+using SuiteLoadProgress = std::function<void(std::size_t cases)>;
+inline constexpr std::size_t kLoadProgressEvery = 250;
+Suite LoadSuite(const std::string& path, const LoadOptions& options = {},
+                const SuiteLoadProgress& progress = {});
 /// The same from text; relative paths resolve against `base_dir`.
 Suite ParseSuite(const std::string& yaml_text, const std::string& source_name,
-                 const std::string& base_dir, const LoadOptions& options = {});
+                 const std::string& base_dir, const LoadOptions& options = {},
+                 const SuiteLoadProgress& progress = {});
 
 // --- generators ---------------------------------------------------------------------------
 

@@ -103,7 +103,7 @@ void ParseScenarioFiles(const Field& list, const std::string& base_dir, const Lo
 }
 
 void ParseGenerators(const Field& list, const std::string& suite_file, const LoadOptions& options,
-                     Suite* suite) {
+                     const SuiteLoadProgress& progress, Suite* suite) {
   for (const Field& entry : list.Items()) {
     entry.ExpectKeys({"type", "count", "seed", "params"});
     const Field type = entry.Required("type");
@@ -154,6 +154,7 @@ void ParseGenerators(const Field& list, const std::string& suite_file, const Loa
         entry.Fail("generated case " + bench_case.name + " is invalid: " + error.what());
       }
       suite->cases.push_back(std::move(bench_case));
+      if (progress && suite->cases.size() % kLoadProgressEvery == 0) progress(suite->cases.size());
     }
   }
 }
@@ -228,7 +229,8 @@ TimeLimit ParseLimits(const Field& field) {
 }  // namespace
 
 Suite ParseSuite(const std::string& yaml_text, const std::string& source_name,
-                 const std::string& base_dir, const LoadOptions& options) {
+                 const std::string& base_dir, const LoadOptions& options,
+                 const SuiteLoadProgress& progress) {
   const YAML::Node root = strict_yaml::LoadYamlText(yaml_text, source_name);
   if (root.IsNull()) {
     throw InputError(source_name, 1, "", "the suite is empty (it needs at least planners and scenarios)");
@@ -274,7 +276,7 @@ Suite ParseSuite(const std::string& yaml_text, const std::string& source_name,
     ParseScenarioFiles(*s, base_dir, options, &suite);
   }
   if (const std::optional<Field> g = file.Optional("generators")) {
-    ParseGenerators(*g, source_name, options, &suite);
+    ParseGenerators(*g, source_name, options, progress, &suite);
   }
   if (const std::optional<Field> m = file.Optional("movingai")) {
     for (const Field& entry : m->Items()) internal::ParseMovingAiEntry(entry, options, &suite);
@@ -294,11 +296,12 @@ Suite ParseSuite(const std::string& yaml_text, const std::string& source_name,
   return suite;
 }
 
-Suite LoadSuite(const std::string& path, const LoadOptions& options) {
+Suite LoadSuite(const std::string& path, const LoadOptions& options,
+                const SuiteLoadProgress& progress) {
   const std::string text = ReadFile(path, "suite file");
   std::string base_dir = std::filesystem::path(path).parent_path().string();
   if (base_dir.empty()) base_dir = ".";
-  return ParseSuite(text, path, base_dir, options);
+  return ParseSuite(text, path, base_dir, options, progress);
 }
 
 }  // namespace centibug::bench

@@ -1,11 +1,11 @@
 // From a validated ScenarioDef to the objects the simulator runs.
-#include "centibug/scenario.h"
-
 #include <cstring>
 #include <string>
 #include <unordered_set>
 #include <variant>
 #include <vector>
+
+#include "centibug/scenario.h"
 
 namespace centibug {
 namespace {

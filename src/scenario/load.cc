@@ -33,8 +33,7 @@ ScenarioDef ParseScenario(const std::string& yaml_text, const std::string& sourc
     // Names go into file names, CSV rows, SVG titles and one-line messages.
     if (std::any_of(def.name.begin(), def.name.end(),
                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
-      name->Fail("must be one line without control characters, got '" + ClipValue(def.name) +
-                 "'");
+      name->Fail("must be one line without control characters, got '" + ClipValue(def.name) + "'");
     }
   } else {
     def.name = std::filesystem::path(source_name).stem().string();

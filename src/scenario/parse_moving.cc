@@ -80,7 +80,8 @@ std::shared_ptr<const ObstacleMotion> ParseWaypoints(const Field& motion, std::s
   const double speed = motion.Required("speed").Number(PositiveUpTo(kMaxSpeed));
   std::vector<double> dwell;
   if (const std::optional<Field> dwell_field = motion.Optional("dwell")) {
-    for (const Field& item : dwell_field->Items()) dwell.push_back(item.Number(NonNegativeUpTo(kMaxTime)));
+    for (const Field& item : dwell_field->Items())
+      dwell.push_back(item.Number(NonNegativeUpTo(kMaxTime)));
     if (dwell.size() != points.size()) {
       dwell_field->Fail("needs one dwell time per point (" + std::to_string(points.size()) +
                         "), got " + std::to_string(dwell.size()));
@@ -123,9 +124,9 @@ std::shared_ptr<const ObstacleMotion> ParseTrack(const Field& motion, std::strin
       item.Fail("expected a list of 3 numbers [t, x, y]");
     }
     const std::vector<Field> values = item.Items();
-    const TrackSample sample{values[0].Number(Symmetric(kMaxTime)),
-                             {values[1].Number(CoordinateRange()),
-                              values[2].Number(CoordinateRange())}};
+    const TrackSample sample{
+        values[0].Number(Symmetric(kMaxTime)),
+        {values[1].Number(CoordinateRange()), values[2].Number(CoordinateRange())}};
     if (!samples.empty() && !(sample.t > samples.back().t)) {
       values[0].Fail("sample times must increase strictly, got t = " + FormatNumber(sample.t) +
                      " after t = " + FormatNumber(samples.back().t));

@@ -3,9 +3,9 @@
 #include <limits>
 #include <optional>
 
+#include "centibug/range_sensor.h"
 #include "scenario/parse.h"
 #include "scenario/ranges.h"
-#include "centibug/range_sensor.h"
 
 namespace centibug::scenario_internal {
 namespace {
@@ -38,7 +38,8 @@ ChainDef ParseRobot(const Field& robot) {
     def.rakes = static_cast<int>(rakes->Integer(1, 1000));
   }
   if (const std::optional<Field> rake = robot.Optional("rake")) def.rake = ParseRake(*rake);
-  def.hitch_spacing = NumberOr(robot, "hitch_spacing", def.hitch_spacing, PositiveUpTo(kMaxRobotPart));
+  def.hitch_spacing =
+      NumberOr(robot, "hitch_spacing", def.hitch_spacing, PositiveUpTo(kMaxRobotPart));
   def.speed = NumberOr(robot, "speed", def.speed, PositiveUpTo(kMaxSpeed));
   def.turn_rate = DegreesOr(robot, "turn_rate_deg", def.turn_rate, PositiveUpTo(kMaxTurnRateDeg));
   def.max_joint_angle =

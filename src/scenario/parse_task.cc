@@ -14,7 +14,7 @@ TaskFields ParseTask(const Field& task, ScenarioDef* def) {
   const Field start = task.Required("start");
   start.ExpectKeys({"x", "y", "heading_deg"});
   def->start.position = Vec2{start.Required("x").Number(CoordinateRange()),
-                              start.Required("y").Number(CoordinateRange())};
+                             start.Required("y").Number(CoordinateRange())};
   def->start.heading = HeadingOr(start, "heading_deg", 0.0);
   const Field goal = task.Required("goal");
   def->goal = Position(goal);

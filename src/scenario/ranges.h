@@ -12,19 +12,19 @@
 
 namespace centibug::scenario_internal {
 
-inline constexpr double kMaxCoordinate = 1e5;    ///< m: |x|, |y| of any position (100 km)
-inline constexpr double kMaxObstacleSize = 1e4;  ///< m: obstacle sizes and radii
-inline constexpr double kMaxRobotPart = 10.0;    ///< m: rake dimensions, hitch spacing
-inline constexpr double kMaxSpeed = 100.0;       ///< m/s: robot and obstacle speeds
-inline constexpr double kMaxTurnRateDeg = 36000.0;  ///< deg/s
-inline constexpr double kMaxHeadingDeg = 360.0;  ///< |heading| and |rotation| in degrees
-inline constexpr double kMaxTime = 1e6;          ///< s: times, durations, time limits
-inline constexpr double kMaxSensorRange = 1e4;   ///< m
-inline constexpr double kMaxNoise = 10.0;        ///< m: range noise standard deviation
-inline constexpr double kMaxStep = 10.0;         ///< s: the simulation step dt
-inline constexpr double kMaxCellSize = 100.0;    ///< m: a map cell
-inline constexpr double kMaxGoalTolerance = 100.0;  ///< m
-inline constexpr double kMaxLambda = 1e3;        ///< the rake's lambda ratio (>= 1)
+inline constexpr double kMaxCoordinate = 1e5;              ///< m: |x|, |y| of any position (100 km)
+inline constexpr double kMaxObstacleSize = 1e4;            ///< m: obstacle sizes and radii
+inline constexpr double kMaxRobotPart = 10.0;              ///< m: rake dimensions, hitch spacing
+inline constexpr double kMaxSpeed = 100.0;                 ///< m/s: robot and obstacle speeds
+inline constexpr double kMaxTurnRateDeg = 36000.0;         ///< deg/s
+inline constexpr double kMaxHeadingDeg = 360.0;            ///< |heading| and |rotation| in degrees
+inline constexpr double kMaxTime = 1e6;                    ///< s: times, durations, time limits
+inline constexpr double kMaxSensorRange = 1e4;             ///< m
+inline constexpr double kMaxNoise = 10.0;                  ///< m: range noise standard deviation
+inline constexpr double kMaxStep = 10.0;                   ///< s: the simulation step dt
+inline constexpr double kMaxCellSize = 100.0;              ///< m: a map cell
+inline constexpr double kMaxGoalTolerance = 100.0;         ///< m
+inline constexpr double kMaxLambda = 1e3;                  ///< the rake's lambda ratio (>= 1)
 inline constexpr std::int64_t kMaxSteps = 10'000'000'000;  ///< sim.max_steps
 
 /// [-kMaxCoordinate, kMaxCoordinate].

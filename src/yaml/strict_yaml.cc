@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -236,7 +236,8 @@ double Field::Number(const Limits& limits) const {
 }
 
 std::int64_t Field::Integer(std::int64_t min, std::int64_t max) const {
-  if (!node_.IsScalar() || !HasTag(node_, {kIntTag})) Fail("expected an integer, got " + KindName());
+  if (!node_.IsScalar() || !HasTag(node_, {kIntTag}))
+    Fail("expected an integer, got " + KindName());
   bool out_of_range = false;
   const std::optional<std::int64_t> value = ParseInt<std::int64_t>(node_.Scalar(), &out_of_range);
   if (!value && !out_of_range) Fail("expected an integer, got " + KindName());
@@ -340,12 +341,12 @@ YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_
                          std::to_string(kMaxYamlBytes) + " a YAML input may have");
   }
   if (yaml_text.find('\0') != std::string::npos) {
-    throw InputError(source_name, 1 + static_cast<int>(std::count(
-                                          yaml_text.begin(),
-                                          yaml_text.begin() + static_cast<std::ptrdiff_t>(
-                                                                  yaml_text.find('\0')),
-                                          '\n')),
-                     "", "the file holds a NUL byte (not a text file)");
+    throw InputError(
+        source_name,
+        1 + static_cast<int>(std::count(
+                yaml_text.begin(),
+                yaml_text.begin() + static_cast<std::ptrdiff_t>(yaml_text.find('\0')), '\n')),
+        "", "the file holds a NUL byte (not a text file)");
   }
   const std::string text = WithLfLineEnds(yaml_text);
   YAML::Node root;

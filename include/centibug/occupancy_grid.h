@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "centibug/geometry.h"
@@ -59,5 +60,28 @@ OccupancyGrid LoadMovingAiMap(const std::string& path, double cell_size, Vec2 or
 /// free_thresh) and its PGM (P5 or P2). Unknown cells count as free unless
 /// `unknown_is_occupied`. Throws InputError on a malformed file.
 OccupancyGrid LoadRosMap(const std::string& yaml_path, bool unknown_is_occupied);
+
+// --- the same readers on text in memory (what the Load functions do after reading the file;
+// every error names `source_name`). Accepted input and limits: docs/input-formats.md.
+
+/// LoadMovingAiMap on the text of a .map file.
+OccupancyGrid ParseMovingAiMap(std::string_view text, const std::string& source_name,
+                               double cell_size, Vec2 origin);
+
+/// The checked contents of a ROS map_server map.yaml.
+struct RosMapYaml {
+  std::string image;   ///< image file as written (relative to the YAML's folder)
+  int image_line = 0;  ///< 1-based line of `image`
+  double resolution = 0.0;
+  Vec2 origin;
+  bool negate = false;
+  double occupied_thresh = 0.0;
+  double free_thresh = 0.0;
+};
+/// A map.yaml (strict: no unknown or repeated key, numbers unquoted and finite).
+RosMapYaml ParseRosMapYaml(std::string_view yaml_text, const std::string& source_name);
+/// The grid of a parsed map.yaml over the bytes of its PGM image.
+OccupancyGrid RosMapFromPgm(const RosMapYaml& map, std::string_view pgm_bytes,
+                            const std::string& pgm_name, bool unknown_is_occupied);
 
 }  // namespace centibug

@@ -1,12 +1,12 @@
 // ROS map_server map loader: the YAML description plus its PGM image, with map_server's
 // trinary interpretation (http://wiki.ros.org/map_server, "Value Interpretation").
-#include <yaml-cpp/yaml.h>
-
+// Accepted and rejected input: docs/input-formats.md.
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -14,142 +14,90 @@
 #include "centibug/errors.h"
 #include "centibug/occupancy_grid.h"
 #include "world/pgm_image.h"
+#include "world/text_input.h"
+#include "yaml/strict_yaml.h"
 
 namespace centibug {
 namespace {
 
-// yaml-cpp marks are 0-based; a null mark (-1) becomes 0 = unknown line.
-int LineOf(const YAML::Mark& mark) { return mark.line + 1; }
+using strict_yaml::Field;
+using strict_yaml::Limits;
 
-struct MapYaml {
-  std::string image;
-  int image_line = 0;
-  double resolution = 0.0;
-  Vec2 origin;
-  bool negate = false;
-  double occupied_thresh = 0.0;
-  double free_thresh = 0.0;
-};
+// A map.yaml is a handful of lines.
+constexpr std::uintmax_t kMaxYamlBytes = 1u << 20;
+// Coordinates far beyond any building, so that the map's extent stays finite and exact.
+constexpr double kMaxOrigin = 1e9;     // [m]
+constexpr double kMaxResolution = 1e3;  // [m] per cell
 
-class YamlReader {
- public:
-  YamlReader(const std::string& path, const YAML::Node& root) : path_(path), root_(root) {}
-
-  YAML::Node Required(const char* key) const {
-    const YAML::Node node = root_[key];
-    if (!node) throw InputError(path_, 0, key, "missing required key");
-    return node;
+// map_server writes `negate: 0`; YAML's true and false mean the same.
+bool Negate(const Field& field) {
+  const YAML::Node& node = field.node();
+  if (node.IsScalar() && node.Tag() != "!") {
+    if (node.Scalar() == "0") return false;
+    if (node.Scalar() == "1") return true;
   }
+  if (!field.IsBoolLiteral()) field.Fail("must be 0, 1, true or false");
+  return field.Bool();
+}
 
-  std::string String(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) throw InputError(path_, LineOf(node.Mark()), field, "must be a string");
-    return node.Scalar();
-  }
-
-  double Number(const YAML::Node& node, const std::string& field) const {
-    double value = 0.0;
-    try {
-      if (!node.IsScalar()) throw YAML::Exception(node.Mark(), "not a scalar");
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(path_, LineOf(node.Mark()), field, "must be a number");
+std::string ImagePath(const Field& field) {
+  const std::string image = field.String();
+  if (image.empty()) field.Fail("must not be empty");
+  // A NUL would cut the name short at the operating system, a line break cannot be meant.
+  for (const char c : image) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      field.Fail("control character in the file name '" + ClipValue(image) + "'");
     }
-    if (!std::isfinite(value)) {
-      throw InputError(path_, LineOf(node.Mark()), field, "must be finite");
-    }
-    return value;
   }
+  return image;
+}
 
-  // map_server writes `negate: 0`; YAML booleans are accepted too.
-  bool Flag(const YAML::Node& node, const std::string& field) const {
-    if (node.IsScalar()) {
-      const std::string& s = node.Scalar();
-      if (s == "0") return false;
-      if (s == "1") return true;
-      bool value = false;
-      if (YAML::convert<bool>::decode(node, value)) return value;
-    }
-    throw InputError(path_, LineOf(node.Mark()), field, "must be 0, 1, true or false");
+Vec2 Origin(const Field& field) {
+  const std::vector<Field> items = field.Items();
+  if (items.size() != 3) {
+    field.Fail("must be [x, y, yaw], got a list of " + std::to_string(items.size()));
   }
+  const Limits coordinate = strict_yaml::Between(-kMaxOrigin, true, kMaxOrigin, true);
+  const Vec2 origin{items[0].Number(coordinate), items[1].Number(coordinate)};
+  const double yaw = items[2].Number();
+  if (std::abs(yaw) > kGeomEps) items[2].Fail("rotated maps are unsupported (yaw must be 0)");
+  return origin;
+}
 
- private:
-  const std::string& path_;
-  const YAML::Node& root_;
-};
+}  // namespace
 
-MapYaml ParseMapYaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, LineOf(e.mark), "", "invalid YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(path, LineOf(root.Mark()), "", "expected a mapping");
-
-  const YamlReader reader(path, root);
-  MapYaml map;
-  map.image = reader.String(reader.Required("image"), "image");
-  map.image_line = LineOf(root["image"].Mark());
-  if (map.image.empty()) throw InputError(path, map.image_line, "image", "must not be empty");
-
-  const YAML::Node resolution = reader.Required("resolution");
-  map.resolution = reader.Number(resolution, "resolution");
-  if (!(map.resolution > 0.0)) {
-    throw InputError(path, LineOf(resolution.Mark()), "resolution", "must be > 0");
-  }
-
-  const YAML::Node origin = reader.Required("origin");
-  if (!origin.IsSequence() || origin.size() != 3) {
-    throw InputError(path, LineOf(origin.Mark()), "origin", "must be [x, y, yaw]");
-  }
-  map.origin = {reader.Number(origin[0], "origin[0]"), reader.Number(origin[1], "origin[1]")};
-  const double yaw = reader.Number(origin[2], "origin[2]");
-  if (std::abs(yaw) > kGeomEps) {
-    throw InputError(path, LineOf(origin[2].Mark()), "origin[2]",
-                     "rotated maps are unsupported (yaw must be 0)");
-  }
-
-  map.negate = reader.Flag(reader.Required("negate"), "negate");
-  const YAML::Node occupied = reader.Required("occupied_thresh");
-  const YAML::Node free = reader.Required("free_thresh");
-  map.occupied_thresh = reader.Number(occupied, "occupied_thresh");
-  map.free_thresh = reader.Number(free, "free_thresh");
-  if (map.occupied_thresh < 0.0 || map.occupied_thresh > 1.0) {
-    throw InputError(path, LineOf(occupied.Mark()), "occupied_thresh", "must be in [0, 1]");
-  }
-  if (map.free_thresh < 0.0 || map.free_thresh > map.occupied_thresh) {
-    throw InputError(path, LineOf(free.Mark()), "free_thresh", "must be in [0, occupied_thresh]");
-  }
-
+RosMapYaml ParseRosMapYaml(std::string_view yaml_text, const std::string& source_name) {
+  // A NUL byte has no place in this format (and would end the text early for some parsers).
+  text_input::RejectNulBytes(yaml_text, source_name);
+  const Field root = strict_yaml::RootField(
+      strict_yaml::LoadYamlText(std::string(yaml_text), source_name), source_name);
+  root.ExpectKeys({"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh",
+                   "mode"});
+  RosMapYaml map;
+  const Field image = root.Required("image");
+  map.image = ImagePath(image);
+  map.image_line = image.line();
+  map.resolution =
+      root.Required("resolution").Number(strict_yaml::Between(0.0, false, kMaxResolution, true));
+  map.origin = Origin(root.Required("origin"));
+  map.negate = Negate(root.Required("negate"));
+  map.occupied_thresh = root.Required("occupied_thresh").Number(strict_yaml::Between(0.0, true, 1.0, true));
+  map.free_thresh =
+      root.Required("free_thresh").Number(strict_yaml::Between(0.0, true, map.occupied_thresh, true));
   // "scale" differs from "trinary" only for the in-between band, which a binary grid cannot
   // hold; "raw" reads pixels as occupancy percentages, which the thresholds do not describe.
-  if (const YAML::Node mode = root["mode"]) {
-    const std::string m = reader.String(mode, "mode");
+  if (const std::optional<Field> mode = root.Optional("mode")) {
+    const std::string m = mode->String();
     if (m != "trinary" && m != "scale") {
-      throw InputError(path, LineOf(mode.Mark()), "mode",
-                       "unsupported mode '" + m + "' (want trinary or scale)");
+      mode->Fail("unsupported mode '" + ClipValue(m) + "' (want trinary or scale)");
     }
   }
   return map;
 }
 
-}  // namespace
-
-OccupancyGrid LoadRosMap(const std::string& yaml_path, bool unknown_is_occupied) {
-  const MapYaml map = ParseMapYaml(yaml_path);
-  std::filesystem::path image_path(map.image);
-  if (image_path.is_relative()) {
-    image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
-  }
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(image_path, error)) {
-    throw InputError(yaml_path, map.image_line, "image",
-                     "cannot open image '" + image_path.string() + "'");
-  }
-  const PgmImage image = ReadPgm(image_path.string());
-
+OccupancyGrid RosMapFromPgm(const RosMapYaml& map, std::string_view pgm_bytes,
+                            const std::string& pgm_name, bool unknown_is_occupied) {
+  const PgmImage image = ParsePgm(pgm_bytes, pgm_name);
   std::vector<std::uint8_t> occupied(image.pixels.size());
   const double max_value = image.max_value;
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
@@ -166,6 +114,23 @@ OccupancyGrid LoadRosMap(const std::string& yaml_path, bool unknown_is_occupied)
   }
   // PGM row 0 is the top of the image, which is the grid's row 0 too.
   return OccupancyGrid(image.width, image.height, map.resolution, map.origin, std::move(occupied));
+}
+
+OccupancyGrid LoadRosMap(const std::string& yaml_path, bool unknown_is_occupied) {
+  const RosMapYaml map =
+      ParseRosMapYaml(text_input::ReadInputFile(yaml_path, kMaxYamlBytes), yaml_path);
+  std::filesystem::path image_path(map.image);
+  if (image_path.is_relative()) {
+    image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
+  }
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(image_path, error)) {
+    throw InputError(yaml_path, map.image_line, "image",
+                     "cannot open image '" + ClipValue(image_path.string()) + "'");
+  }
+  const std::string pgm_path = image_path.string();
+  return RosMapFromPgm(map, text_input::ReadInputFile(pgm_path, text_input::kMaxDataFileBytes),
+                       pgm_path, unknown_is_occupied);
 }
 
 }  // namespace centibug

@@ -71,12 +71,11 @@ int RunMapScen(const OptimalOptions& options) {
   }
   const OccupancyGrid grid = LoadMovingAiMap(options.map_path, options.cell_size, {0.0, 0.0});
   const std::vector<MovingAiScenRow> rows = LoadMovingAiScen(options.scen_path);
-  for (const MovingAiScenRow& row : rows) {
-    if (row.map_width != grid.width() || row.map_height != grid.height()) {
-      throw InputError(options.scen_path, row.line, "width",
-                       fmt::format("row is for a {}x{} map, {} is {}x{}", row.map_width,
-                                   row.map_height, options.map_path, grid.width(), grid.height()));
-    }
+  // The same check as the bench's: every row is for this map, by name and by size.
+  CheckScenRowsMatchMap(rows, options.scen_path, options.map_path, grid);
+  if (rows.empty()) {
+    // Nothing compared is not a pass.
+    throw InputError(options.scen_path, 2, "row", "the file has no rows after 'version 1'");
   }
   const double radius = options.radius >= 0.0 ? options.radius : VirtualRadius(RakeDef{});
   // The benchmark's paths stay on the map, but the simulator's plane is open outside a grid:

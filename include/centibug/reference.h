@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "centibug/geometry.h"
@@ -82,6 +83,15 @@ struct MovingAiScenRow {
 
 /// Reads a `version 1` .scen file. Throws InputError (file, line, field) on a malformed one.
 std::vector<MovingAiScenRow> LoadMovingAiScen(const std::string& path);
+/// The same on the text of a .scen file; errors name `source_name`.
+std::vector<MovingAiScenRow> ParseMovingAiScen(std::string_view text,
+                                               const std::string& source_name);
+/// Checks that every row is for `grid`, loaded from `map_path`: the row's map column names
+/// the same file (by file name: .scen files name their map with or without a folder) and
+/// its width and height are the grid's. Throws InputError(scen_path, row line, "map" or
+/// "width", ...) at the first row that is not.
+void CheckScenRowsMatchMap(const std::vector<MovingAiScenRow>& rows, const std::string& scen_path,
+                           const std::string& map_path, const OccupancyGrid& grid);
 
 /// MovingAI octile distance: 8-connected, straight 1, diagonal sqrt 2, no corner cutting (a
 /// diagonal move needs both side cells free), a point at cell centres. A* with the octile

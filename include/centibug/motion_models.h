@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "centibug/geometry.h"
@@ -78,6 +79,8 @@ struct Track {
 /// a pedestrian listed twice in one frame, throws InputError(path, line, field, message)
 /// with field "frame", "id", "x", "y" or "" (wrong number of columns).
 std::vector<Track> LoadEthTracks(const std::string& path);
+/// The same on the text of such a file; errors name `source_name`.
+std::vector<Track> ParseEthTracks(std::string_view text, const std::string& source_name);
 
 /// How recorded tracks are laid over an arena.
 struct CrowdOptions {

@@ -1,0 +1,12 @@
+// libFuzzer target "runs_csv": the `bench --merge` reader: ParseCsv, MergeTables, SummaryMarkdown,
+// and ParseSkippedCsv, on the bytes.
+// The reader itself is in fuzz_entry.h (shared with tests/fuzz_regression_test.cc); see
+// docs/fuzzing.md for what counts as a finding.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_entry.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return centibug::fuzz::RunFuzzerInput(centibug::fuzz::RunsCsvInput, "runs_csv", data, size);
+}

@@ -260,5 +260,13 @@ TEST(HostileInput, ASuiteNamingANonScenarioFileDoesNotPrintIt) {
   fs::remove_all(dir);
 }
 
+// Found by fuzzing the ROS map reader: yaml-cpp 0.7 reports document after document for a
+// stray ',' at the top of a file and never ends.
+TEST(HostileInput, StrayCommaAtTheTopEnds) {
+  const InputError error = ParseError(", a\n");
+  EXPECT_GE(error.line(), 1) << error.what();
+  ParseError(", 0.0]\ntask: {start: {x: 0, y: 0}, goal: [3, 0]}\n");
+}
+
 }  // namespace
 }  // namespace centibug

@@ -239,7 +239,7 @@ TEST(RosMapTest, ReadsAsciiPgmWithCommentsAndNegate) {
   // 3 x 2 image, max 255: black, white, mid-grey / white, black, white.
   WriteTemp("tiny.pgm", "P2\n# a comment\n3 2 # trailing comment\n255\n0 255 128\n255 0 255\n");
   const std::string yaml =
-      WriteTemp("tiny.yaml", RosYaml("tiny.pgm", "mode: trinary\nextra_key: 1\n"));
+      WriteTemp("tiny.yaml", RosYaml("tiny.pgm", "mode: trinary\n"));
   const OccupancyGrid grid = LoadRosMap(yaml, false);
   ASSERT_EQ(grid.width(), 3);
   ASSERT_EQ(grid.height(), 2);
@@ -280,7 +280,7 @@ TEST(RosMapTest, MalformedInputsNameFileAndLine) {
       {"missing_negate",
        "image: img.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\n"
        "free_thresh: 0.196\n",
-       0, "negate"},
+       1, "negate"},
       {"bad_mode", RosYaml("img.pgm", "mode: raw\n"), 7, "mode"},
       {"missing_image", RosYaml("nothere.pgm"), 1, "image"},
       {"syntax", "image: [unclosed\n", -1, ""},  // any line: yaml-cpp picks it

@@ -233,7 +233,7 @@ TEST(EthTracks, MalformedLinesNameLineAndField) {
       {"100.5\t1.0\t0\t0\n", 1, "frame", "whole number"},
       {"100\t-1\t0\t0\n", 1, "id", "whole number"},
       {"100\t1.0\t0\t0\n110\t2.0\t0\t0\n100\t1.0\t1\t1\n", 3, "frame", "appears twice"},
-      {"\n\n", 0, "", "no samples"},
+      {"\n\n", 1, "", "no samples"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);

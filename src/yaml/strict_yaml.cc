@@ -354,7 +354,9 @@ YAML::Node LoadYamlText(const std::string& yaml_text, const std::string& source_
     std::istringstream in(text);
     YAML::Parser parser(in);
     StructureCheck check;
-    while (parser.HandleNextDocument(check)) {
+    // Two documents are enough to know; the bound also stops yaml-cpp 0.7, which reports a
+    // document without end for a stray ',' at the top (jbeder/yaml-cpp#1040).
+    while (check.documents < 2 && parser.HandleNextDocument(check)) {
     }
     if (check.documents > 1) {
       // Everything after the first document would otherwise be ignored unchecked.

@@ -64,18 +64,63 @@ struct Trace {
   double planner_wall_seconds = 0.0;  ///< measured wall time inside Planner::Step (not hashed)
 };
 
+/// Step by step (Reset, then Step until Done) or in one go (Run, the same trace bit for
+/// bit). Between steps, observation() is what the planner sees next: a user may inspect it,
+/// decide on their own and pass the decision to Step(decision), or let the planner decide.
 class Simulator {
  public:
+  /// Keeps a reference to `world`, which must outlive the simulator.
   Simulator(const World& world, Problem problem, SimConfig config,
             std::unique_ptr<Planner> planner);
-  /// Runs to an outcome. Always terminates (max_steps / max_time).
+  /// A temporary world would dangle: build it first and keep it.
+  Simulator(World&& world, Problem problem, SimConfig config,
+            std::unique_ptr<Planner> planner) = delete;
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+  Simulator(Simulator&&) = default;
+  ~Simulator();
+
+  /// Puts the chain at the start, resets the planner and the random numbers (same seed, same
+  /// run), and senses the first observation. Done() at once if the start is in collision or
+  /// already within the goal tolerance.
+  void Reset();
+  /// One step with the planner's decision for observation(). Returns !Done().
+  bool Step();
+  /// One step with `decision` instead of the planner's (a kUnreachable / kStuck status ends
+  /// the run as the planner's would). Returns !Done().
+  bool Step(Decision decision);
+  bool Done() const { return done_; }
+
+  /// What the next Step decides on (valid after Reset while !Done()).
+  const Observation& observation() const { return observation_; }
+  /// Everything so far; outcome and reason are final once Done().
+  const Trace& trace() const { return trace_; }
+  /// Moves the trace out (the simulator then needs a Reset).
+  Trace TakeTrace();
+
+  /// Swaps in another planner; it takes effect at the next Reset.
+  void SetPlanner(std::unique_ptr<Planner> planner);
+  Planner& planner() { return *planner_; }
+  const Problem& problem() const { return problem_; }
+  const SimConfig& config() const { return config_; }
+
+  /// Reset, Step until Done, TakeTrace. Always terminates (max_steps / max_time).
   Trace Run();
 
  private:
-  const World& world_;
+  struct State;  // chain, random numbers, contacts: only valid between Reset and Done
+
+  void CheckEndOrSense();
+  void Finish(Outcome outcome, std::string reason);
+
+  const World* world_;
   Problem problem_;
   SimConfig config_;
   std::unique_ptr<Planner> planner_;
+  std::unique_ptr<State> state_;
+  Observation observation_;
+  Trace trace_;
+  bool done_ = true;
 };
 
 /// FNV-1a over every simulated quantity of the trace (bit patterns of the doubles);

@@ -73,140 +73,185 @@ StepMotion Execute(const MotionCommand& command, const Problem& problem, Chain& 
 
 }  // namespace
 
+struct Simulator::State {
+  State(const ChainDef& def, Pose2 start, std::uint64_t seed) : chain(def, start), rng(seed) {}
+  Chain chain;
+  Rng rng;
+  ContactSet contacts;  // (rake, obstacle) pairs in contact after the last step
+  double t = 0.0;
+  std::int64_t step = 0;
+};
+
 Simulator::Simulator(const World& world, Problem problem, SimConfig config,
                      std::unique_ptr<Planner> planner)
-    : world_(world),
+    : world_(&world),
       problem_(std::move(problem)),
       config_(config),
       planner_(std::move(planner)) {}
 
-Trace Simulator::Run() {
-  Trace trace;
-  trace.problem = problem_;
-  Chain chain(problem_.chain, Pose2{problem_.start, problem_.start_heading});
-  trace.initial_rakes = chain.RakePoses();
+Simulator::~Simulator() = default;
+
+void Simulator::SetPlanner(std::unique_ptr<Planner> planner) { planner_ = std::move(planner); }
+
+void Simulator::Finish(Outcome outcome, std::string reason) {
+  trace_.outcome = outcome;
+  trace_.reason = std::move(reason);
+  done_ = true;
+  state_.reset();
+}
+
+void Simulator::Reset() {
+  trace_ = Trace{};
+  trace_.problem = problem_;
+  done_ = false;
+  state_ = std::make_unique<State>(problem_.chain, Pose2{problem_.start, problem_.start_heading},
+                                   config_.seed);
+  const Chain& chain = state_->chain;
+  trace_.initial_rakes = chain.RakePoses();
 
   // A chain that starts inside an obstacle has collided before anything happened.
   for (int i = 0; i < chain.size(); ++i) {
     const Polygon polygon = chain.RakePolygon(i);
-    if (const std::optional<int> id = world_.SweptHit(polygon, polygon, 0.0, 0.0)) {
-      trace.collisions.push_back({0.0, i, *id, world_.IsMovingId(*id)});
+    if (const std::optional<int> id = world_->SweptHit(polygon, polygon, 0.0, 0.0)) {
+      trace_.collisions.push_back({0.0, i, *id, world_->IsMovingId(*id)});
     }
   }
-  if (!trace.collisions.empty()) {
-    trace.outcome = Outcome::kCollision;
-    trace.reason = "the chain starts overlapping obstacle " +
-                   std::to_string(trace.collisions.front().obstacle_id);
-    return trace;
+  if (!trace_.collisions.empty()) {
+    Finish(Outcome::kCollision, "the chain starts overlapping obstacle " +
+                                    std::to_string(trace_.collisions.front().obstacle_id));
+    return;
   }
-
-  Rng rng(config_.seed);
   planner_->Reset(problem_);
-  ContactSet contacts;
-  double t = 0.0;
-  for (std::int64_t step = 0;; ++step) {
-    const double to_goal = Distance(chain.Head().position, problem_.goal);
-    if (to_goal <= problem_.goal_tolerance) {
-      trace.outcome = Outcome::kReached;
-      trace.reason = "head within " + Describe(to_goal) + " m of the goal";
-      break;
-    }
-    if (step >= config_.max_steps || t >= config_.max_time) {
-      trace.outcome = Outcome::kTimeout;
-      trace.reason = step >= config_.max_steps
-                         ? "step limit " + std::to_string(config_.max_steps) + " reached"
-                         : "time limit " + Describe(config_.max_time) + " s reached";
-      break;
-    }
+  CheckEndOrSense();
+}
 
-    Observation observation;
-    observation.time = t;
-    observation.rakes = chain.RakePoses();
-    observation.sensor_pan = chain.pan();
-    observation.scan = Sense(world_, t, chain.SensorPose(), problem_.sensor, &rng);
-    observation.allowed_turn_ccw = chain.AllowedTurn(+1);
-    observation.allowed_turn_cw = chain.AllowedTurn(-1);
-    observation.reversible_distance = chain.ReversibleDistance();
-
-    const auto wall_start = std::chrono::steady_clock::now();
-    Decision decision = planner_->Step(observation);
-    trace.planner_wall_seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-
-    if (decision.status == PlannerStatus::kUnreachable) {
-      trace.outcome = Outcome::kUnreachable;
-      trace.reason = decision.reason;
-      break;
-    }
-    if (decision.status == PlannerStatus::kStuck) {
-      trace.outcome = Outcome::kStuck;
-      trace.reason = decision.reason;
-      break;
-    }
-    if (decision.status == PlannerStatus::kReached) {
-      trace.outcome = Outcome::kStuck;
-      trace.reason = "planner reported the goal reached, but the head is " +
-                     Describe(to_goal) + " m from it (tolerance " +
-                     Describe(problem_.goal_tolerance) + " m)";
-      break;
-    }
-
-    // Time from the step count, not by accumulation, so long runs do not drift.
-    const double t_next = static_cast<double>(step + 1) * problem_.dt;
-    const std::vector<Polygon> before = RakePolygons(chain);
-    const StepMotion motion = Execute(decision.command, problem_, chain);
-    const std::vector<Polygon> after = RakePolygons(chain);
-
-    Frame frame;
-    frame.step = step;
-    frame.time = t_next;
-    frame.rakes = chain.RakePoses();
-    frame.sensor_pan = chain.pan();
-    frame.command = decision.command;
-    frame.moved = motion.moved;
-    frame.turned = motion.turned;
-    frame.panned = motion.panned;
-    frame.identification_time = decision.identification_time;
-    frame.min_clearance = kClearanceCap;
-    frame.min_clearance_moving = kClearanceCap;
-
-    // A contact is counted when it starts, not again on every step it continues.
-    ContactSet now;
-    for (int i = 0; i < chain.size(); ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      if (const std::optional<int> id = world_.SweptHit(before[k], after[k], t, t_next)) {
-        now.insert({i, *id});
-        if (contacts.count({i, *id}) == 0) {
-          trace.collisions.push_back({t_next, i, *id, world_.IsMovingId(*id)});
-          ++frame.collisions;
-        }
-      }
-      frame.min_clearance =
-          std::min(frame.min_clearance, world_.Clearance(after[k], t_next, kClearanceCap));
-      frame.min_clearance_moving = std::min(
-          frame.min_clearance_moving, world_.MovingClearance(after[k], t_next, kClearanceCap));
-    }
-    contacts = std::move(now);
-
-    frame.overlay = std::move(decision.overlay);
-    if (config_.scan_record_every > 0 && step % config_.scan_record_every == 0) {
-      frame.scan_ranges = observation.scan.ranges;
-    }
-    frame.scan_pose = observation.scan.sensor_pose;
-    const int new_collisions = frame.collisions;
-    trace.frames.push_back(std::move(frame));
-    t = t_next;
-
-    if (new_collisions > 0 && config_.stop_on_collision) {
-      const CollisionEvent& hit = trace.collisions.back();
-      trace.outcome = Outcome::kCollision;
-      trace.reason = "rake " + std::to_string(hit.rake) + " hit " +
-                     (hit.moving ? "moving" : "static") + " obstacle " +
-                     std::to_string(hit.obstacle_id) + " at t = " + Describe(hit.time) + " s";
-      break;
-    }
+// At the start of every step: the goal, then the limits, then the scan (the order fixes the
+// random numbers each run draws, so it is the same in Run and step by step).
+void Simulator::CheckEndOrSense() {
+  State& s = *state_;
+  const double to_goal = Distance(s.chain.Head().position, problem_.goal);
+  if (to_goal <= problem_.goal_tolerance) {
+    Finish(Outcome::kReached, "head within " + Describe(to_goal) + " m of the goal");
+    return;
   }
+  if (s.step >= config_.max_steps || s.t >= config_.max_time) {
+    Finish(Outcome::kTimeout, s.step >= config_.max_steps
+                                  ? "step limit " + std::to_string(config_.max_steps) + " reached"
+                                  : "time limit " + Describe(config_.max_time) + " s reached");
+    return;
+  }
+  observation_ = Observation{};
+  observation_.time = s.t;
+  observation_.rakes = s.chain.RakePoses();
+  observation_.sensor_pan = s.chain.pan();
+  observation_.scan = Sense(*world_, s.t, s.chain.SensorPose(), problem_.sensor, &s.rng);
+  observation_.allowed_turn_ccw = s.chain.AllowedTurn(+1);
+  observation_.allowed_turn_cw = s.chain.AllowedTurn(-1);
+  observation_.reversible_distance = s.chain.ReversibleDistance();
+}
+
+bool Simulator::Step() {
+  if (done_) return false;
+  const auto wall_start = std::chrono::steady_clock::now();
+  Decision decision = planner_->Step(observation_);
+  trace_.planner_wall_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return Step(std::move(decision));
+}
+
+bool Simulator::Step(Decision decision) {
+  if (done_) return false;
+  State& s = *state_;
+  Chain& chain = s.chain;
+  if (decision.status == PlannerStatus::kUnreachable) {
+    Finish(Outcome::kUnreachable, decision.reason);
+    return false;
+  }
+  if (decision.status == PlannerStatus::kStuck) {
+    Finish(Outcome::kStuck, decision.reason);
+    return false;
+  }
+  if (decision.status == PlannerStatus::kReached) {
+    const double to_goal = Distance(chain.Head().position, problem_.goal);
+    Finish(Outcome::kStuck, "planner reported the goal reached, but the head is " +
+                                Describe(to_goal) + " m from it (tolerance " +
+                                Describe(problem_.goal_tolerance) + " m)");
+    return false;
+  }
+
+  // Time from the step count, not by accumulation, so long runs do not drift.
+  const double t = s.t;
+  const double t_next = static_cast<double>(s.step + 1) * problem_.dt;
+  const std::vector<Polygon> before = RakePolygons(chain);
+  const StepMotion motion = Execute(decision.command, problem_, chain);
+  const std::vector<Polygon> after = RakePolygons(chain);
+
+  Frame frame;
+  frame.step = s.step;
+  frame.time = t_next;
+  frame.rakes = chain.RakePoses();
+  frame.sensor_pan = chain.pan();
+  frame.command = decision.command;
+  frame.moved = motion.moved;
+  frame.turned = motion.turned;
+  frame.panned = motion.panned;
+  frame.identification_time = decision.identification_time;
+  frame.min_clearance = kClearanceCap;
+  frame.min_clearance_moving = kClearanceCap;
+
+  // A contact is counted when it starts, not again on every step it continues.
+  ContactSet now;
+  for (int i = 0; i < chain.size(); ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (const std::optional<int> id = world_->SweptHit(before[k], after[k], t, t_next)) {
+      now.insert({i, *id});
+      if (s.contacts.count({i, *id}) == 0) {
+        trace_.collisions.push_back({t_next, i, *id, world_->IsMovingId(*id)});
+        ++frame.collisions;
+      }
+    }
+    frame.min_clearance =
+        std::min(frame.min_clearance, world_->Clearance(after[k], t_next, kClearanceCap));
+    frame.min_clearance_moving = std::min(
+        frame.min_clearance_moving, world_->MovingClearance(after[k], t_next, kClearanceCap));
+  }
+  s.contacts = std::move(now);
+
+  frame.overlay = std::move(decision.overlay);
+  if (config_.scan_record_every > 0 && s.step % config_.scan_record_every == 0) {
+    frame.scan_ranges = observation_.scan.ranges;
+  }
+  frame.scan_pose = observation_.scan.sensor_pose;
+  const int new_collisions = frame.collisions;
+  trace_.frames.push_back(std::move(frame));
+  s.t = t_next;
+  ++s.step;
+
+  if (new_collisions > 0 && config_.stop_on_collision) {
+    const CollisionEvent& hit = trace_.collisions.back();
+    Finish(Outcome::kCollision, "rake " + std::to_string(hit.rake) + " hit " +
+                                    (hit.moving ? "moving" : "static") + " obstacle " +
+                                    std::to_string(hit.obstacle_id) + " at t = " +
+                                    Describe(hit.time) + " s");
+    return false;
+  }
+  CheckEndOrSense();
+  return !done_;
+}
+
+Trace Simulator::TakeTrace() {
+  Trace trace = std::move(trace_);
+  trace_ = Trace{};
+  state_.reset();
+  done_ = true;
   return trace;
+}
+
+Trace Simulator::Run() {
+  Reset();
+  while (Step()) {
+  }
+  return TakeTrace();
 }
 
 }  // namespace centibug

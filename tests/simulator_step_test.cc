@@ -1,0 +1,98 @@
+// Step-by-step simulation (Reset / Step / Done): the same trace as Run bit for bit, an
+// observation to inspect between steps, decisions from outside, a planner swapped in.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "centibug/planner.h"
+#include "centibug/scenario.h"
+#include "centibug/simulator.h"
+
+namespace centibug {
+namespace {
+
+const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
+
+// A temporary world would dangle inside the simulator: that constructor does not exist.
+static_assert(!std::is_constructible_v<Simulator, World&&, Problem, SimConfig,
+                                       std::unique_ptr<Planner>>);
+static_assert(std::is_constructible_v<Simulator, const World&, Problem, SimConfig,
+                                      std::unique_ptr<Planner>>);
+
+Simulator MakeSimulator(const ScenarioDef& scenario, const World& world) {
+  return Simulator(world, BuildProblem(scenario), scenario.sim,
+                   MakePlanner(scenario.planner.type, scenario.planner.params));
+}
+
+TEST(SimulatorStep, StepByStepIsRunBitForBit) {
+  for (const char* scene : {"u_trap", "figure12", "static_field"}) {
+    SCOPED_TRACE(scene);
+    const ScenarioDef scenario = LoadScenario(kScenarios + scene + ".yaml");
+    const World world = BuildWorld(scenario);
+    const Trace whole = RunScenario(scenario, world);
+
+    Simulator simulator = MakeSimulator(scenario, world);
+    simulator.Reset();
+    std::size_t steps = 0;
+    while (!simulator.Done()) {
+      // The observation is there to look at before the step that uses it.
+      EXPECT_EQ(simulator.observation().time, static_cast<double>(steps) * scenario.dt);
+      EXPECT_EQ(simulator.observation().rakes.size(),
+                static_cast<std::size_t>(scenario.robot.rakes));
+      simulator.Step();
+      ++steps;
+      ASSERT_EQ(simulator.trace().frames.size(), steps);
+    }
+    EXPECT_FALSE(simulator.Step());  // nothing happens after the end
+    const Trace stepped = simulator.TakeTrace();
+    EXPECT_EQ(stepped.outcome, whole.outcome);
+    EXPECT_EQ(stepped.reason, whole.reason);
+    EXPECT_EQ(TraceHash(stepped), TraceHash(whole));
+
+    // Reset starts the same run again (same seed, same planner state).
+    simulator.Reset();
+    while (simulator.Step()) {
+    }
+    EXPECT_EQ(TraceHash(simulator.trace()), TraceHash(whole));
+  }
+}
+
+TEST(SimulatorStep, DecisionsFromOutsideDriveTheChain) {
+  const ScenarioDef scenario = LoadScenario(kScenarios + "open_field.yaml");
+  const World world = BuildWorld(scenario);
+  Simulator simulator = MakeSimulator(scenario, world);
+  simulator.Reset();
+  const Pose2 start = simulator.observation().rakes.front();
+  Decision forward;
+  forward.command = {CommandType::kForward, 1.0};
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(simulator.Step(forward));
+  const Pose2 head = simulator.observation().rakes.front();
+  // Ten steps of v * dt along the start heading.
+  const double expected = 10 * scenario.robot.speed * scenario.dt;
+  EXPECT_NEAR(Distance(start.position, head.position), expected, 1e-9);
+  Decision give_up;
+  give_up.status = PlannerStatus::kStuck;
+  give_up.reason = "user stopped";
+  EXPECT_FALSE(simulator.Step(give_up));
+  EXPECT_TRUE(simulator.Done());
+  EXPECT_EQ(simulator.trace().outcome, Outcome::kStuck);
+  EXPECT_EQ(simulator.trace().reason, "user stopped");
+}
+
+TEST(SimulatorStep, APlannerSwappedInTakesOverAtReset) {
+  const ScenarioDef scenario = LoadScenario(kScenarios + "long_wall.yaml");
+  const World world = BuildWorld(scenario);
+  Simulator simulator = MakeSimulator(scenario, world);
+  simulator.SetPlanner(MakePlanner("bug2", {}));
+  const Trace swapped = simulator.Run();
+  ScenarioDef as_bug2 = scenario;
+  as_bug2.planner = PlannerSpec{"bug2", ResolveParams(*FindPlanner("bug2"), {})};
+  EXPECT_EQ(TraceHash(swapped), TraceHash(RunScenario(as_bug2, world)));
+  EXPECT_NE(TraceHash(swapped), TraceHash(RunScenario(scenario, world)));
+}
+
+}  // namespace
+}  // namespace centibug

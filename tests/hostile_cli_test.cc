@@ -24,7 +24,7 @@ TEST_F(HostileCli, UnknownSubcommandIsNamed) {
 TEST_F(HostileCli, JobsZeroGivesTheRealRange) {
   const CliResult result = Run("bench suites/quick.yaml --jobs 0");
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_NE(result.err.find("not in range 1 to 256"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("not in range 1 to 2147483647"), std::string::npos) << result.err;
   EXPECT_LT(result.err.size(), 200u) << result.err;  // was DBL_MAX in 309 digits
 }
 

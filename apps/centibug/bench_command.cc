@@ -13,6 +13,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -325,7 +326,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   command->add_option("--out", options->out_dir,
                       "Output folder (default bench-out/<suite name>, with -shard-K-of-N)");
   command->add_option("--jobs,-j", options->jobs, "Worker threads (default: hardware threads)")
-      ->check(CLI::Range(1, bench::kMaxJobs));
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   command->add_option("--shard", options->shard,
                       "Run only shard K of N (runs whose index % N == K - 1), e.g. 2/8");
   command

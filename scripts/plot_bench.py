@@ -1,37 +1,20 @@
 #!/usr/bin/python3
 """Plots for `centibug bench`: reads runs.csv, writes SVGs next to it.
 
-  path_ratio.svg    box plot of path ratio (successful runs with an optimum) per planner,
-                    one panel per family
-  success_rate.svg  success rate (outcome "reached") per planner, bars grouped by family
-
 Usage: /usr/bin/python3 scripts/plot_bench.py RUNS_CSV OUT_DIR [--quiet]
-Uses only the standard library and matplotlib (Agg backend, no display needed).
+
+The plotting itself is python/centibug/plots.py, the module centibug.bench() uses in Python
+(installed next to this script as plots.py).
 """
-import csv
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def ordered(values):
-    seen = []
-    for v in values:
-        if v not in seen:
-            seen.append(v)
-    return seen
-
-
-def save(fig, path):
-    # Written to a temporary name and renamed, like every other output of the bench.
-    tmp = path + ".tmp"
-    fig.savefig(tmp, format="svg", bbox_inches="tight")
-    plt.close(fig)
-    os.replace(tmp, path)
+HERE = os.path.dirname(os.path.abspath(__file__))
+for folder in (os.path.join(HERE, "..", "python", "centibug"), HERE):
+    if os.path.exists(os.path.join(folder, "plots.py")):
+        sys.path.insert(0, folder)
+        break
+import plots  # noqa: E402
 
 
 def main(argv):
@@ -39,63 +22,10 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 1
     runs_csv, out_dir = argv[1], argv[2]
-    quiet = "--quiet" in argv[3:]
-    with open(runs_csv, newline="") as f:
-        rows = list(csv.DictReader(f))
-    planners = ordered(r["planner"] for r in rows)
-    families = ordered(r["family"] for r in rows)
-    written = []
-
-    # Path ratio box plots, one panel per family.
-    fig, axes = plt.subplots(1, max(1, len(families)), figsize=(max(4, 3.2 * len(families)), 4),
-                             squeeze=False, sharey=True)
-    for ax, family in zip(axes[0], families):
-        data = []
-        for p in planners:
-            data.append([float(r["path_ratio"]) for r in rows
-                         if r["planner"] == p and r["family"] == family and r["path_ratio"]])
-        positions = [i + 1 for i, d in enumerate(data) if d]
-        if positions:
-            ax.boxplot([d for d in data if d], positions=positions, widths=0.6)
-        else:
-            ax.text(0.5, 0.5, "no optimum\nor no success", ha="center", va="center",
-                    transform=ax.transAxes, color="grey")
-        ax.set_xticks(range(1, len(planners) + 1))
-        ax.set_xticklabels(planners, rotation=60, ha="right", fontsize=8)
-        ax.set_xlim(0.5, len(planners) + 0.5)
-        ax.set_title(family)
-        ax.grid(axis="y", alpha=0.3)
-    axes[0][0].set_ylabel("path length / optimal")
-    fig.suptitle("Path ratio of successful runs")
-    path = os.path.join(out_dir, "path_ratio.svg")
-    save(fig, path)
-    written.append(path)
-
-    # Success rate bars per planner, grouped by family.
-    fig, ax = plt.subplots(figsize=(max(5, 0.9 * len(planners) * max(1, len(families)) / 2), 4))
-    width = 0.8 / max(1, len(families))
-    for j, family in enumerate(families):
-        rates = []
-        for p in planners:
-            sel = [r for r in rows if r["planner"] == p and r["family"] == family]
-            rates.append(100.0 * sum(r["outcome"] == "reached" for r in sel) / len(sel)
-                         if sel else 0.0)
-        ax.bar([i + (j - (len(families) - 1) / 2) * width for i in range(len(planners))],
-               rates, width=width, label=family)
-    ax.set_xticks(range(len(planners)))
-    ax.set_xticklabels(planners, rotation=45, ha="right")
-    ax.set_ylabel("success rate [%]")
-    ax.set_ylim(0, 100)
-    ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=8, ncol=min(3, max(1, len(families))))
-    ax.set_title("Success rate (outcome reached)")
-    path = os.path.join(out_dir, "success_rate.svg")
-    save(fig, path)
-    written.append(path)
-
-    if not quiet:
-        for p in written:
-            print("wrote " + p)
+    written = plots.plot_runs(plots.read_runs(runs_csv), out_dir)
+    if "--quiet" not in argv[3:]:
+        for path in written:
+            print("wrote " + path)
     return 0
 
 

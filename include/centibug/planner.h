@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -113,12 +114,20 @@ struct PlannerInfo {
   std::string citation;
   std::vector<ParamSpec> params;
   /// `params` holds every declared parameter (defaults filled in by ResolveParams).
-  std::unique_ptr<Planner> (*make)(const PlannerParams& params) = nullptr;
+  std::function<std::unique_ptr<Planner>(const PlannerParams& params)> make;
 };
 
-/// Every planner, in a fixed order (explicit registry: src/planners/registry.cc).
+/// Every built-in planner, in a fixed order (explicit registry: src/planners/registry.cc).
 const std::vector<PlannerInfo>& PlannerRegistry();
-/// nullptr if there is no planner of that name.
+/// Adds a planner written outside the library (the Python bindings' user planners) so that
+/// scenarios, MakePlanner and bench suites find it by name like a built-in one. Throws
+/// std::invalid_argument for an empty name, a built-in's name, or another user planner's
+/// name unless `replace`. Thread-safe; a pointer from FindPlanner stays valid until the same
+/// name is registered again with `replace`.
+void RegisterPlanner(PlannerInfo info, bool replace = false);
+/// The user planners added by RegisterPlanner, in order of registration.
+std::vector<std::string> UserPlannerNames();
+/// A built-in planner, else a registered user planner; nullptr if there is none.
 const PlannerInfo* FindPlanner(const std::string& name);
 /// Fills defaults and checks names and ranges; throws std::invalid_argument with a message
 /// naming the parameter (the scenario loader turns it into an InputError with file:line).

@@ -2,8 +2,12 @@
 // static library would silently drop).
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "centibug/planner.h"
 #include "planners/family.h"
@@ -37,8 +41,57 @@ const std::vector<PlannerInfo>& PlannerRegistry() {
   return registry;
 }
 
+namespace {
+
+// A deque keeps the address of every entry while others are added.
+struct UserRegistry {
+  std::mutex mutex;
+  std::deque<PlannerInfo> planners;
+};
+
+UserRegistry& Users() {
+  static UserRegistry users;
+  return users;
+}
+
+}  // namespace
+
+void RegisterPlanner(PlannerInfo info, bool replace) {
+  if (info.name.empty()) throw std::invalid_argument("a planner needs a name");
+  if (!info.make) throw std::invalid_argument("planner '" + info.name + "' has no factory");
+  for (const PlannerInfo& builtin : PlannerRegistry()) {
+    if (builtin.name == info.name) {
+      throw std::invalid_argument("'" + info.name + "' is a built-in planner");
+    }
+  }
+  UserRegistry& users = Users();
+  const std::lock_guard<std::mutex> lock(users.mutex);
+  for (PlannerInfo& existing : users.planners) {
+    if (existing.name != info.name) continue;
+    if (!replace) {
+      throw std::invalid_argument("a planner named '" + info.name + "' is already registered");
+    }
+    existing = std::move(info);
+    return;
+  }
+  users.planners.push_back(std::move(info));
+}
+
+std::vector<std::string> UserPlannerNames() {
+  UserRegistry& users = Users();
+  const std::lock_guard<std::mutex> lock(users.mutex);
+  std::vector<std::string> names;
+  for (const PlannerInfo& info : users.planners) names.push_back(info.name);
+  return names;
+}
+
 const PlannerInfo* FindPlanner(const std::string& name) {
   for (const PlannerInfo& info : PlannerRegistry()) {
+    if (info.name == name) return &info;
+  }
+  UserRegistry& users = Users();
+  const std::lock_guard<std::mutex> lock(users.mutex);
+  for (const PlannerInfo& info : users.planners) {
     if (info.name == name) return &info;
   }
   return nullptr;

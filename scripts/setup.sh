@@ -24,7 +24,8 @@ done
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 packages=(build-essential cmake libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libbox2d-dev python3-matplotlib)
+          libgtest-dev libgmock-dev libbenchmark-dev libbox2d-dev python3-matplotlib
+          pybind11-dev python3-dev python3-numpy python3-pytest)
 
 is_installed() {
   dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
@@ -49,14 +50,34 @@ fi
 
 if ((sanitize)); then
   build_dir=build-asan
-  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCENTIBUG_SANITIZE=ON)
+  # The Python module would need the sanitizer runtime preloaded into python3: the
+  # bindings are tested in the Release build.
+  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCENTIBUG_SANITIZE=ON -DCENTIBUG_PYTHON=OFF)
 else
   build_dir=build
   cmake_args=(-DCMAKE_BUILD_TYPE=Release -DCENTIBUG_SANITIZE=OFF)
+fi
+# ccache, when the machine has it, makes rebuilds (and other checkouts) fast; not needed.
+if command -v ccache >/dev/null; then
+  cmake_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="$PWD"
 fi
 
 jobs="${CENTIBUG_JOBS:-$(nproc)}"
 cmake -S . -B "$build_dir" "${cmake_args[@]}"
 cmake --build "$build_dir" -j"$jobs"
+
+# `import centibug` for Debian's /usr/bin/python3: a .pth file naming the build's python/
+# folder (in /usr/local, which Debian's python3 reads and apt never touches).
+if ((!sanitize)); then
+  site_dir=$(/usr/bin/python3 -c 'import sys; print(f"/usr/local/lib/python{sys.version_info[0]}.{sys.version_info[1]}/dist-packages")')
+  if [[ -w "$(dirname "$site_dir")" || "$(id -u)" -eq 0 ]]; then
+    mkdir -p "$site_dir"
+    echo "$PWD/$build_dir/python" >"$site_dir/centibug.pth"
+    echo "setup.sh: /usr/bin/python3 imports centibug from $PWD/$build_dir/python ($site_dir/centibug.pth)"
+  else
+    echo "setup.sh: not root: for Python use PYTHONPATH=$PWD/$build_dir/python /usr/bin/python3"
+  fi
+fi
 
 echo "setup.sh: build directory: $build_dir"

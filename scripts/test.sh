@@ -45,4 +45,7 @@ if ((!sanitize)); then
     exit 1
   fi
   echo "test.sh: quick benchmark ok: $(($(wc -l <"$out/runs.csv") - 1)) runs, summary in $out/summary.md"
+
+  # The Python bindings, with Debian's interpreter (the one pybind11-dev and numpy are for).
+  CENTIBUG_BUILD_DIR="$PWD/$build_dir" /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests
 fi

@@ -13,6 +13,7 @@ option(CENTIBUG_WERROR "Treat warnings as errors" ON)
 option(CENTIBUG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CENTIBUG_TESTS "Build the tests" ON)
 option(CENTIBUG_BENCHMARKS "Build the micro-benchmarks in bench/ (Google Benchmark, Box2D)" OFF)
+option(CENTIBUG_INSTALL "Add the install rules (headers, libraries, CLI, CMake package)" ON)
 
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -20,10 +21,14 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
+include(GNUInstallDirs)
+
 # Same scenario and seed must give a bit-identical trace in every build type, so no
-# floating-point contraction into FMA.
-set(CENTIBUG_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-    -ffp-contract=off)
+# floating-point contraction into FMA. This is a usage requirement, not a warning: every
+# library carries it PUBLIC, so the CLI, the tests, the Python module and any program built
+# against the installed package (centibug::centibug) compile with it too.
+set(CENTIBUG_DETERMINISM_OPTIONS -ffp-contract=off)
+set(CENTIBUG_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O2 (GCC bug
 # 105329); they are not in our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -51,56 +56,141 @@ file(READ ${CENTIBUG_DEFAULT_SCENARIO} CENTIBUG_DEFAULT_SCENARIO_TEXT)
 configure_file(src/scenario/default_scenario.cc.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.cc @ONLY)
 
-# One static library per module, so that a module builds and tests on its own.
-function(centibug_module name dir)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cc)
-  add_library(${name} STATIC ${sources} ${ARGN})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_compile_options(${name} PRIVATE ${CENTIBUG_WARNINGS})
+# One static library per module, so that a module builds and tests on its own. The sources
+# are listed, not globbed: a new .cc file goes into its module's list below (configure warns
+# about any src/**/*.cc that is in no list). Each library is exported as centibug::<module>
+# (centibug_core -> centibug::core) and is position-independent, so that the Python module
+# (a shared object) can link it.
+set(CENTIBUG_MODULES "")
+set(CENTIBUG_LISTED_SOURCES "")
+function(centibug_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;GENERATED")
+  list(TRANSFORM arg_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/ OUTPUT_VARIABLE sources)
+  add_library(${name} STATIC ${sources} ${arg_GENERATED})
+  string(REGEX REPLACE "^centibug_" "" export_name ${name})
+  add_library(centibug::${export_name} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                           EXPORT_NAME ${export_name})
+  target_include_directories(${name}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(${name} PUBLIC cxx_std_20)
+  target_compile_options(${name} PUBLIC ${CENTIBUG_DETERMINISM_OPTIONS}
+                                 PRIVATE ${CENTIBUG_WARNINGS})
+  set(CENTIBUG_MODULES ${CENTIBUG_MODULES} ${name} PARENT_SCOPE)
+  set(CENTIBUG_LISTED_SOURCES ${CENTIBUG_LISTED_SOURCES} ${sources} PARENT_SCOPE)
 endfunction()
 
-centibug_module(centibug_core core)
+centibug_module(centibug_core SOURCES
+  core/bounds.cc core/distance.cc core/errors.cc core/hull.cc core/overlap.cc core/polygon.cc
+  core/random.cc core/ray_cast.cc core/vec2.cc)
 # The strict YAML reader (file:line:field errors) shared by every YAML input format.
-centibug_module(centibug_yaml yaml)
+centibug_module(centibug_yaml SOURCES yaml/strict_yaml.cc)
 target_link_libraries(centibug_yaml PUBLIC centibug_core yaml-cpp)
-centibug_module(centibug_world world)
+centibug_module(centibug_world SOURCES
+  world/movingai_map.cc world/occupancy_grid.cc world/pgm_image.cc world/ray_filter.cc
+  world/ros_map.cc world/static_index.cc world/text_input.cc world/world.cc)
 target_link_libraries(centibug_world PUBLIC centibug_core PRIVATE centibug_yaml yaml-cpp)
-centibug_module(centibug_motion motion)
+centibug_module(centibug_motion SOURCES
+  motion/bounce.cc motion/constant_velocity.cc motion/crowd.cc motion/eth_tracks.cc
+  motion/model_infos.cc motion/track_replay.cc motion/waypoints.cc)
 target_link_libraries(centibug_motion PUBLIC centibug_world)
-centibug_module(centibug_sensor sensor)
+centibug_module(centibug_sensor SOURCES sensor/range_sensor.cc)
 target_link_libraries(centibug_sensor PUBLIC centibug_world)
-centibug_module(centibug_robot robot)
+centibug_module(centibug_robot SOURCES
+  robot/chain.cc robot/drive_on.cc robot/path.cc robot/rake.cc)
 target_link_libraries(centibug_robot PUBLIC centibug_core)
-centibug_module(centibug_planners planners)
+centibug_module(centibug_planners SOURCES
+  planners/boundary_registry.cc planners/bug1.cc planners/bug2.cc planners/bug_base.cc
+  planners/cpb.cc planners/csb.cc planners/distbug.cc planners/mcsb.cc planners/pointbug.cc
+  planners/range_registry.cc planners/registry.cc planners/tangentbug.cc planners/visbug21.cc
+  planners/common/boundary_follow.cc planners/common/corridor.cc
+  planners/common/decision_moves.cc planners/common/obstacle_tracker.cc
+  planners/common/point_memory.cc planners/common/scan_features.cc planners/common/steering.cc
+  planners/common/sub_goals.cc planners/common/sudden_point_bug.cc
+  planners/common/virtual_obstacle.cc)
 target_link_libraries(centibug_planners PUBLIC centibug_sensor centibug_robot)
-centibug_module(centibug_sim sim)
+centibug_module(centibug_sim SOURCES sim/outcome.cc sim/simulator.cc sim/trace_hash.cc)
 target_link_libraries(centibug_sim PUBLIC centibug_planners centibug_sensor centibug_robot)
-centibug_module(centibug_scenario scenario ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.cc)
+centibug_module(centibug_scenario SOURCES
+  scenario/build.cc scenario/check_placement.cc scenario/load.cc scenario/parse_crowd.cc
+  scenario/parse_moving.cc scenario/parse_robot.cc scenario/parse_task.cc
+  scenario/parse_world.cc scenario/ranges.cc scenario/resolve_path.cc
+  GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.cc)
 target_link_libraries(centibug_scenario PUBLIC centibug_sim centibug_motion centibug_yaml PRIVATE yaml-cpp)
-centibug_module(centibug_output output)
+centibug_module(centibug_output SOURCES
+  output/compare_svg.cc output/metrics.cc output/player_assets.cc output/player_data.cc
+  output/player_html.cc output/render_common.cc output/result_json.cc output/snapshots_svg.cc
+  output/svg_world.cc output/svg_writer.cc output/trace_csv.cc output/write_outputs.cc)
 target_link_libraries(centibug_output PUBLIC centibug_scenario PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 # The optimal reference (visibility graph, any-angle and octile grid search): full knowledge
 # of the static world, used only to score planners, never by them.
-centibug_module(centibug_reference reference)
+centibug_module(centibug_reference SOURCES
+  reference/clearance.cc reference/disc_search.cc reference/movingai_scen.cc
+  reference/octile_search.cc reference/optimal_path.cc)
 target_link_libraries(centibug_reference PUBLIC centibug_scenario)
 # Batch benchmarks: suites, the world generator, the parallel runner, CSV and summaries.
-centibug_module(centibug_bench bench)
+centibug_module(centibug_bench SOURCES
+  bench/generate_common.cc bench/generate_indoor.cc bench/generate_mazes.cc
+  bench/generate_rects.cc bench/generate_traps.cc bench/generators.cc bench/results.cc
+  bench/runner.cc bench/suite_load.cc bench/suite_movingai.cc bench/summary.cc)
 target_link_libraries(centibug_bench PUBLIC centibug_output centibug_reference PRIVATE yaml-cpp
                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 
+# A forgotten file would only show up as link errors elsewhere: name it at configure time.
+# (This glob checks the lists above; it adds no sources.)
+file(GLOB_RECURSE centibug_all_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+list(REMOVE_ITEM centibug_all_sources ${CENTIBUG_LISTED_SOURCES})
+if(centibug_all_sources)
+  list(TRANSFORM centibug_all_sources REPLACE "^${CMAKE_CURRENT_SOURCE_DIR}/" "")
+  list(JOIN centibug_all_sources ", " centibug_unlisted)
+  message(WARNING "In no library's source list in CMakeLists.txt (add them to their module's "
+                  "centibug_module(... SOURCES ...)): ${centibug_unlisted}")
+endif()
+
+# The one target to link: every module. Installed and exported as centibug::centibug.
 add_library(centibug INTERFACE)
+add_library(centibug::centibug ALIAS centibug)
 target_link_libraries(centibug INTERFACE centibug_bench centibug_reference centibug_output centibug_scenario centibug_sim
                       centibug_planners centibug_sensor centibug_robot centibug_motion
                       centibug_world centibug_yaml centibug_core)
 
-file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/centibug/*.cc)
-add_executable(centibug_cli ${cli_sources})
+# The CLI: target centibug_cli, binary `centibug`. One file per subcommand.
+add_executable(centibug_cli
+  apps/centibug/bench_command.cc apps/centibug/compare_command.cc apps/centibug/data_dir.cc
+  apps/centibug/list_command.cc apps/centibug/main.cc apps/centibug/optimal_command.cc
+  apps/centibug/run_command.cc apps/centibug/validate_command.cc)
 set_target_properties(centibug_cli PROPERTIES OUTPUT_NAME centibug)
 target_link_libraries(centibug_cli PRIVATE centibug CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(centibug_cli PRIVATE ${CENTIBUG_WARNINGS})
 target_compile_definitions(centibug_cli PRIVATE CENTIBUG_VERSION="${PROJECT_VERSION}")
 
+# `cmake --install BUILD --prefix P`: headers, the static libraries, the CLI and the CMake
+# package (find_package(centibug) -> centibug::centibug); see docs/embedding.md.
+if(CENTIBUG_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(CENTIBUG_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/centibug)
+  install(DIRECTORY include/centibug DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.h")
+  install(TARGETS ${CENTIBUG_MODULES} centibug EXPORT centibugTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS centibug_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT centibugTargets NAMESPACE centibug:: DESTINATION ${CENTIBUG_INSTALL_CMAKEDIR})
+  configure_package_config_file(cmake/centibugConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/centibugConfig.cmake
+    INSTALL_DESTINATION ${CENTIBUG_INSTALL_CMAKEDIR})
+  # 0.x: a new minor version may change the API, so only the same major.minor is accepted.
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/centibugConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/centibugConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/centibugConfigVersion.cmake
+          DESTINATION ${CENTIBUG_INSTALL_CMAKEDIR})
+endif()
+
+# Tests stay globbed: each tests/*_test.cc is its own executable, and a test file that no
+# list names would silently not run.
 if(CENTIBUG_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -136,7 +226,13 @@ if(CENTIBUG_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# libFuzzer targets (clang only): see fuzz/README.md.
+# Python bindings (pybind11, for Debian's /usr/bin/python3): see python/README.md.
+option(CENTIBUG_PYTHON "Build the Python module (needs pybind11-dev and python3-numpy)" ON)
+if(CENTIBUG_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# libFuzzer targets (clang only): see docs/fuzzing.md.
 option(CENTIBUG_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 if(CENTIBUG_FUZZ)
   add_subdirectory(fuzz)

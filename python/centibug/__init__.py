@@ -34,7 +34,7 @@ from .env import Env  # noqa: F401
 
 __all__ = [
     "CommandType", "Decision", "Env", "InputError", "Observation", "Planner", "PlannerStatus",
-    "Problem", "RunResult", "Scenario", "Simulation", "bench", "default_scenario",
+    "Problem", "RunResult", "Scenario", "Simulation", "bench", "compare", "default_scenario",
     "load_scenario", "parse_scenario", "planners", "register_planner", "run", "validate",
 ]
 
@@ -138,6 +138,27 @@ def run(scenario, planner=None, params=None, seed=None):
     simulation.reset()
     simulation.run_to_end()
     return RunResult(simulation)
+
+
+def compare(scenario, planners, out):
+    """As `centibug compare`: runs every planner on the scenario and writes the paths overlaid
+    (with the optimal reference dashed) to the SVG file `out`. planners: names, Planner
+    objects, or (label, name or object) pairs. Returns {label: metrics dict}."""
+    entries = []
+    for item in planners:
+        if isinstance(item, tuple):
+            entries.append(item)
+        elif isinstance(item, str):
+            entries.append((item, item))
+        else:
+            entries.append((type(item).__name__, item))
+    svg, metrics = _core.compare_svg(scenario, entries)
+    folder = os.path.dirname(os.fspath(out))
+    if folder:
+        os.makedirs(folder, exist_ok=True)
+    with open(out, "w") as f:
+        f.write(svg)
+    return {label: json.loads(text) for label, text in metrics}
 
 
 def bench(suite, jobs=1, data_dir=None, out=None, plots=True):

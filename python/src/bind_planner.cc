@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "../../examples/own-planner/straight_planner.h"
 #include "bindings.h"
 #include "centibug/planner.h"
 #include "python_planner.h"
@@ -78,6 +79,9 @@ void BindPlanner(py::module_& m) {
       py::arg("name"), py::arg("factory"), py::arg("params") = std::vector<py::dict>{},
       py::arg("summary") = "", py::arg("citation") = "", py::arg("replace") = false,
       "Registers factory(params: dict) -> planner object under `name`");
+  m.def("register_example_planners", &own_planner::RegisterStraightPlanner,
+        "Registers the tutorial's C++ planner `straight` (examples/own-planner): the C++ twin "
+        "of a Python planner, for comparing their step times");
 }
 
 }  // namespace centibug::python

@@ -14,6 +14,7 @@
 #include "bindings.h"
 #include "centibug/metrics.h"
 #include "centibug/output.h"
+#include "centibug/reference.h"
 #include "centibug/robot.h"
 #include "centibug/scenario.h"
 #include "centibug/simulator.h"
@@ -225,6 +226,44 @@ void BindSimulation(py::module_& m) {
                              ComputeMetrics(s.scenario(), s.simulator().trace()));
            },
            py::arg("out_dir"), "result.json, trace.csv, snapshots.svg, player.html");
+
+  m.def(
+      "compare_svg",
+      [](const ScenarioDef& scenario, const std::vector<std::pair<std::string, py::object>>& entries) {
+        // As `centibug compare`: same robot, sensor, seed and world; planners other than the
+        // scenario's own take their defaults; the optimal reference dashed.
+        const World world = BuildWorld(scenario);
+        std::vector<Trace> traces;
+        traces.reserve(entries.size());
+        std::vector<ComparedRun> runs;
+        py::list metrics;
+        for (const auto& [label, planner] : entries) {
+          ScenarioDef variant = WithOverrides(scenario, planner, std::nullopt);
+          if (py::isinstance<py::str>(planner) && variant.planner.type != scenario.planner.type) {
+            const PlannerInfo* info = FindPlanner(variant.planner.type);
+            if (info == nullptr) throw py::value_error("unknown planner '" + label + "'");
+            variant.planner.params = ResolveParams(*info, {});
+          }
+          variant.sim.scan_record_every = 0;
+          Simulator simulator(world, BuildProblem(variant), variant.sim,
+                              PlannerFrom(planner, py::isinstance<py::str>(planner)
+                                                       ? variant.planner.params
+                                                       : PlannerParams{}));
+          {
+            const py::gil_scoped_release release;
+            traces.push_back(simulator.Run());
+          }
+          const Metrics run_metrics = ComputeMetrics(variant, traces.back());
+          metrics.append(py::make_tuple(label, ResultJson(variant, run_metrics)));
+          runs.push_back({label, &traces.back(), run_metrics});
+        }
+        const ReferencePath reference = OptimalPath(scenario);
+        const std::string svg = CompareSvg(
+            scenario, world, runs, reference.found ? reference.points : std::vector<Vec2>{},
+            reference.found ? reference.length_m : 0.0);
+        return py::make_tuple(svg, metrics);
+      },
+      py::arg("scenario"), py::arg("planners"));
 }
 
 }  // namespace centibug::python

@@ -192,3 +192,14 @@ def test_validate_and_write_outputs(tmp_path):
         assert (tmp_path / "out" / name).stat().st_size > 0
     with open(tmp_path / "out" / "result.json") as f:
         assert json.load(f)["trace_hash"] == result.trace_hash
+
+
+def test_compare_draws_builtin_and_python_planners(tmp_path):
+    out = tmp_path / "cmp" / "compare.svg"
+    metrics = centibug.compare(scenario("long_wall"),
+                               ["mcsb", ("straight (Python)", StraightToGoal())], out)
+    assert metrics["mcsb"]["outcome"] == "reached"
+    assert metrics["straight (Python)"]["outcome"] == "collision"
+    svg = out.read_text()
+    assert svg.startswith("<?xml") or svg.startswith("<svg")
+    assert "straight (Python)" in svg and "mcsb" in svg

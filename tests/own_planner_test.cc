@@ -1,0 +1,66 @@
+// The tutorial's own planner (examples/own-planner, docs/tutorial-own-planner.md): registered
+// from outside the library, it is found by name by scenarios, MakePlanner and bench suites,
+// and judged like a built-in one.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "../examples/own-planner/straight_planner.h"
+#include "centibug/bench.h"
+#include "centibug/scenario.h"
+#include "centibug/simulator.h"
+
+namespace centibug {
+namespace {
+
+const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
+
+Outcome RunStraight(const std::string& scene) {
+  ScenarioDef scenario = LoadScenario(kScenarios + scene + ".yaml");
+  scenario.planner = PlannerSpec{"straight", ResolveParams(*FindPlanner("straight"), {})};
+  return RunScenario(scenario, BuildWorld(scenario)).outcome;
+}
+
+TEST(OwnPlanner, RegisteredFromOutsideItRunsByName) {
+  own_planner::RegisterStraightPlanner();
+  ASSERT_NE(FindPlanner("straight"), nullptr);
+  const std::vector<std::string> users = UserPlannerNames();
+  EXPECT_NE(std::find(users.begin(), users.end(), "straight"), users.end());
+  EXPECT_EQ(RunStraight("open_field"), Outcome::kReached);
+  EXPECT_EQ(RunStraight("long_wall"), Outcome::kCollision);  // it sees nothing
+  // A scenario file may name it like any planner.
+  const ScenarioDef named = ParseScenario(
+      "task: {start: {x: 0, y: 0}, goal: [1, 0]}\nplanner: {type: straight, "
+      "params: {aim_tolerance: 0.01}}\n",
+      "t.yaml", ".");
+  EXPECT_EQ(named.planner.params.at("aim_tolerance"), 0.01);
+  EXPECT_THROW(RegisterPlanner(*FindPlanner("mcsb")), std::invalid_argument);
+}
+
+TEST(OwnPlanner, BenchedAgainstMcsb) {
+  own_planner::RegisterStraightPlanner();
+  const bench::Suite suite = bench::ParseSuite(
+      "name: own\nplanners: [straight, mcsb]\n"
+      "scenarios: [../scenarios/open_field.yaml, ../scenarios/long_wall.yaml]\n",
+      "own.yaml", kScenarios + "../suites");
+  const std::vector<bench::CsvRow> rows =
+      bench::RunSuite(suite, bench::PlanRuns(suite), bench::RunnerOptions{});
+  const auto& columns = bench::CsvColumns();
+  const auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) -
+                                    columns.begin());
+  };
+  int straight_reached = 0;
+  int mcsb_reached = 0;
+  for (const bench::CsvRow& row : rows) {
+    const bool reached = row[column("outcome")] == "reached";
+    (row[column("planner")] == "straight" ? straight_reached : mcsb_reached) += reached;
+  }
+  EXPECT_EQ(straight_reached, 1);  // open_field only
+  EXPECT_EQ(mcsb_reached, 2);
+}
+
+}  // namespace
+}  // namespace centibug

@@ -176,6 +176,37 @@ std::vector<std::string> Split(const std::string& text, char separator) {
   return ::testing::AssertionSuccess();
 }
 
+/// The cy of every <circle> filled with `fill`, in document order.
+std::vector<double> CircleYs(const std::string& svg, const std::string& fill) {
+  const std::regex circle("<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\"[^>]*fill=\"" + fill + "\"");
+  std::vector<double> ys;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), circle); it != std::sregex_iterator();
+       ++it) {
+    ys.push_back(std::stod((*it)[2]));
+  }
+  return ys;
+}
+
+/// The value of attribute `name` in every element that has it, in document order.
+std::vector<std::string> Attributes(const std::string& text, const std::string& name) {
+  const std::regex attribute(" " + name + "=\"([^\"]*)\"");
+  std::vector<std::string> values;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), attribute);
+       it != std::sregex_iterator(); ++it) {
+    values.push_back((*it)[1]);
+  }
+  return values;
+}
+
+/// The same run moved by `shift` [m] (a different path).
+Trace Shifted(Trace trace, Vec2 shift) {
+  for (Pose2& pose : trace.initial_rakes) pose.position = pose.position + shift;
+  for (Frame& frame : trace.frames) {
+    for (Pose2& pose : frame.rakes) pose.position = pose.position + shift;
+  }
+  return trace;
+}
+
 TEST(GridRunsTest, MergesRunsAcrossRowsAndKeepsTheCellGeometry) {
   // Rows top to bottom: "##.#", "##..", "..##". Lower-left corner at (1, 2), 0.5 m cells.
   const OccupancyGrid grid(4, 3, 0.5, Vec2{1.0, 2.0}, {1, 1, 0, 1, 1, 1, 0, 0, 0, 0, 1, 1});
@@ -346,8 +377,9 @@ TEST(SnapshotsSvgTest, PanelsColoursAndStructure) {
     EXPECT_TRUE(TagsBalanced(svg));
     EXPECT_NE(svg.find("fill=\"#2e9e44\""), std::string::npos);  // static obstacles
     EXPECT_NE(svg.find("fill=\"#9e9e9e\""), std::string::npos);  // the moving disc
-    // Start and goal in every panel.
-    EXPECT_GE(Count(svg, "fill=\"#d62728\""), 2 * panels);
+    // Start (yellow) and goal (red) in every panel, in different colours.
+    EXPECT_GE(Count(svg, "fill=\"#ffc400\""), panels);
+    EXPECT_GE(Count(svg, "fill=\"#d62728\""), panels);
     // The name is escaped, never raw.
     EXPECT_EQ(svg.find("<made>"), std::string::npos);
     EXPECT_NE(svg.find("hand &lt;made&gt; &amp; &quot;quoted&quot;"), std::string::npos);
@@ -400,15 +432,13 @@ TEST(SnapshotsSvgTest, FirstPanelIsStartLastIsFinalFrame) {
 TEST(SnapshotsSvgTest, YAxisPointsUp) {
   const ScenarioDef scenario = MakeScenario();
   const std::string svg = SnapshotsSvg(scenario, MakeWorld(), MakeTrace(scenario, 4), 1);
-  // Start (y = 0) and goal (y = 2) are the red circles, start first.
-  const std::regex red("<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\"[^>]*fill=\"#d62728\"");
-  std::vector<double> ys;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), red); it != std::sregex_iterator();
-       ++it) {
-    ys.push_back(std::stod((*it)[2]));
-  }
-  ASSERT_EQ(ys.size(), 2u);
-  EXPECT_LT(ys[1], ys[0]);  // the goal is higher up, so nearer the top of the image
+  // Start (y = 0) is the yellow circle, the goal (y = 2) the red one; the panel's come before
+  // the legend's.
+  const std::vector<double> start = CircleYs(svg, "#ffc400");
+  const std::vector<double> goal = CircleYs(svg, "#d62728");
+  ASSERT_GE(start.size(), 1u);
+  ASSERT_GE(goal.size(), 1u);
+  EXPECT_LT(goal[0], start[0]);  // the goal is higher up, so nearer the top of the image
 }
 
 TEST(SnapshotsSvgTest, RejectsZeroPanels) {
@@ -436,8 +466,8 @@ TEST(PlayerHtmlTest, SelfContainedWithParsableData) {
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_EQ(html.find("src="), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
-  // The scenario name holds "</script>": only the two real script elements may close.
-  EXPECT_EQ(Count(html, "</script>"), 2);
+  // The scenario name holds "</script>": only the three real script elements may close.
+  EXPECT_EQ(Count(html, "</script>"), 3);
   for (const char* control :
        {"id=\"play\"", "id=\"speed\"", "type=\"range\"", "id=\"back\"", "id=\"fwd\"", "show-scan",
         "show-open", "show-subgoals", "show-critical", "show-dmin", "show-virtual", "show-path"}) {
@@ -503,6 +533,207 @@ TEST(OutputsTest, EmptyTraceStillRenders) {
   EXPECT_EQ(data["frames"].size(), 1u);
 }
 
+TEST(TraceCsvTest, StrideKeepsEveryNthStepAndTheLastAndAggregatesTheSkippedOnes) {
+  const ScenarioDef scenario = MakeScenario();
+  Trace trace = MakeTrace(scenario, 10);
+  for (Frame& frame : trace.frames) frame.turned = 0.1;
+  trace.frames[3].collisions = 2;        // a collision in a skipped frame (the last has 1)
+  trace.frames[4].min_clearance = 0.01;  // a close call in a skipped frame
+  const std::vector<std::string> lines = Split(TraceCsv(trace, 3), '\n');
+  // Header, frames 3, 6, 9 (steps 3, 6, 9) and the last (step 10), final empty.
+  ASSERT_EQ(lines.size(), 1u + 4u + 1u);
+  EXPECT_EQ(lines[0], Split(TraceCsv(trace), '\n')[0]);
+  const std::vector<std::size_t> kept = {2, 5, 8, 9};
+  for (std::size_t r = 0; r < kept.size(); ++r) {
+    const std::vector<std::string> cells = Split(lines[r + 1], ',');
+    ASSERT_EQ(cells.size(), 17u);
+    const Frame& frame = trace.frames[kept[r]];
+    EXPECT_EQ(std::stoll(cells[0]), frame.step) << lines[r + 1];
+    EXPECT_EQ(std::stod(cells[1]), frame.time);
+    EXPECT_EQ(std::stod(cells[9]), frame.rakes[0].position.y);  // the kept frame's pose
+    const double covered = r + 1 < kept.size() ? 3.0 : 1.0;
+    EXPECT_NEAR(std::stod(cells[4]), 0.01 * covered, 1e-12);  // moved_m: a sum
+    EXPECT_NEAR(std::stod(cells[5]), 0.1 * covered, 1e-12);   // turned_rad: a sum
+  }
+  // Frames 3..5 hold the collision and the close call; the last row holds frame 9's.
+  EXPECT_EQ(Split(lines[2], ',')[7], "2");
+  EXPECT_EQ(std::stod(Split(lines[2], ',')[6]), 0.01);
+  EXPECT_EQ(Split(lines[1], ',')[7], "0");
+  EXPECT_EQ(Split(lines[4], ',')[7], "1");
+  // Stride 1 is the full trace, unchanged; a stride beyond the run keeps the last row only.
+  EXPECT_EQ(TraceCsv(trace, 1), TraceCsv(trace));
+  EXPECT_EQ(Split(TraceCsv(trace, 1), '\n').size(), 1u + 10u + 1u);
+  const std::vector<std::string> last_only = Split(TraceCsv(trace, 1000), '\n');
+  ASSERT_EQ(last_only.size(), 3u);
+  EXPECT_EQ(std::stoll(Split(last_only[1], ',')[0]), trace.frames.back().step);
+  EXPECT_EQ(Split(last_only[1], ',')[7], "3");  // every collision of the run
+  EXPECT_THROW(TraceCsv(trace, 0), std::invalid_argument);
+}
+
+TEST(SnapshotsSvgTest, LegendScaleBarAndMovingIds) {
+  const ScenarioDef scenario = MakeScenario();
+  const Trace trace = MakeTrace(scenario, 4);
+  for (const int panels : {12, 1}) {
+    const std::string svg = SnapshotsSvg(scenario, MakeWorld(), trace, panels);
+    ASSERT_TRUE(TagsBalanced(svg));
+    EXPECT_EQ(Count(svg, "class=\"legend\""), 1);
+    const std::string legend = svg.substr(svg.find("class=\"legend\""));
+    for (const char* entry : {">static obstacle<", ">moving obstacle, id<", ">start<", ">goal<",
+                              ">virtual circle<", ">virtual obstacle<", ">head rake<",
+                              ">critical point<", ">collision<", ">velocity (2 s ahead)<"}) {
+      EXPECT_NE(legend.find(entry), std::string::npos) << entry;
+    }
+    // One scale bar per panel, as long as its label says: the panel's metres per pixel are
+    // the start-to-goal distance (2 m, vertical) over its length in pixels.
+    EXPECT_EQ(Count(svg, "class=\"scale-bar\""), panels);
+    const std::vector<std::string> metres = Attributes(svg, "data-metres");
+    const std::vector<std::string> px = Attributes(svg, "data-px");
+    ASSERT_EQ(metres.size(), static_cast<std::size_t>(panels));
+    ASSERT_EQ(px.size(), metres.size());
+    const double scale = std::abs(CircleYs(svg, "#ffc400")[0] - CircleYs(svg, "#d62728")[0]) / 2.0;
+    EXPECT_NEAR(std::stod(px[0]) / std::stod(metres[0]), scale, 0.02 * scale);
+    EXPECT_NE(svg.find(">" + metres[0] + " m<"), std::string::npos);
+    // The moving disc (the world's third obstacle: id 2) carries its id, in every panel.
+    EXPECT_EQ(Count(svg, "class=\"moving\" data-id=\"2\""), panels);
+  }
+  // Without moving obstacles the legend does not list them.
+  World still;
+  still.AddStatic(MakeRectangle(Pose2{{0.5, 1.0}, 0.0}, 0.6, 0.2));
+  const std::string svg = SnapshotsSvg(scenario, still, trace, 2);
+  EXPECT_EQ(svg.find("moving obstacle"), std::string::npos);
+  EXPECT_EQ(Count(svg, "class=\"moving\""), 0);
+}
+
+TEST(SnapshotsSvgTest, SmallRobotGetsAMagnifiedInsetBigOneDoesNot) {
+  const ScenarioDef scenario = MakeScenario();
+  const Trace trace = MakeTrace(scenario, 4);
+  // A far obstacle makes the scene large, so that the robot is a few pixels long.
+  World large = MakeWorld();
+  large.AddStatic(Circle{{30.0, 30.0}, 0.5});
+  const std::string svg = SnapshotsSvg(scenario, large, trace, 4);
+  ASSERT_TRUE(TagsBalanced(svg));
+  EXPECT_EQ(Count(svg, "class=\"inset\""), 4);
+  EXPECT_EQ(Count(svg, "class=\"robot\""), 2 * 4);  // in the panel and in its inset
+  for (const std::string& magnification : Attributes(svg, "data-magnification")) {
+    EXPECT_GT(std::stod(magnification), 5.0);
+  }
+  EXPECT_NE(svg.find(">inset: robot magnified<"), std::string::npos);
+  // In an empty world with the goal close by, the robot fills the panel: no inset.
+  ScenarioDef near = scenario;
+  Trace near_trace = MakeTrace(near, 4);
+  near_trace.problem.goal = Vec2{0.0, 0.3};
+  const std::string plain = SnapshotsSvg(near, World{}, near_trace, 4);
+  EXPECT_EQ(Count(plain, "class=\"inset\""), 0);
+  EXPECT_EQ(plain.find("inset: robot"), std::string::npos);
+}
+
+TEST(CompareSvgTest, CoincidingPathsAreNestedAndNamedInTheLegend) {
+  const ScenarioDef scenario = MakeScenario();
+  const World world = MakeWorld();
+  const Trace run = MakeTrace(scenario, 40);
+  const Trace copy = run;
+  const Trace apart = Shifted(run, Vec2{0.8, 0.0});
+  Metrics m = MakeMetrics();
+  const std::vector<ComparedRun> runs = {
+      {"alpha", &run, m}, {"beta", &copy, m}, {"gamma", &apart, m}};
+  const std::string svg = CompareSvg(scenario, world, runs, {}, 0.0);
+  ASSERT_TRUE(TagsBalanced(svg));
+  EXPECT_NE(svg.find("alpha: collision"), std::string::npos);
+  EXPECT_NE(svg.find("; same path as beta"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("; same path as alpha"), std::string::npos);
+  EXPECT_EQ(svg.find("same path as gamma"), std::string::npos);
+  EXPECT_EQ(Count(svg, "class=\"coincide-note\""), 1);
+  // alpha is drawn first and wider, beta on top of it, gamma (apart) at the plain width.
+  const std::vector<std::string> planners = Attributes(svg, "data-planner");
+  const std::vector<std::string> widths = Attributes(svg, "data-width");
+  ASSERT_EQ(planners, (std::vector<std::string>{"alpha", "beta", "gamma"}));
+  ASSERT_EQ(widths.size(), 3u);
+  EXPECT_GT(std::stod(widths[0]), std::stod(widths[1]));
+  EXPECT_EQ(std::stod(widths[1]), std::stod(widths[2]));
+
+  // Apart paths: no note, every path at the plain width.
+  const std::vector<ComparedRun> distinct = {{"alpha", &run, m}, {"gamma", &apart, m}};
+  const std::string plain = CompareSvg(scenario, world, distinct, {}, 0.0);
+  EXPECT_EQ(plain.find("same path"), std::string::npos);
+  EXPECT_EQ(plain.find("coincide-note"), std::string::npos);
+  const std::vector<std::string> plain_widths = Attributes(plain, "data-width");
+  ASSERT_EQ(plain_widths.size(), 2u);
+  EXPECT_EQ(plain_widths[0], plain_widths[1]);
+}
+
+TEST(PlayerHtmlTest, ObstacleIdsVelocitiesAndCollisionsUseTheSimulatorsIds) {
+  const ScenarioDef scenario = MakeScenario();
+  World world;
+  const int rect = world.AddStatic(MakeRectangle(Pose2{{0.5, 1.0}, 0.0}, 0.6, 0.2));
+  const int disc = world.AddMoving(
+      Circle{{0.0, 0.0}, 0.1}, std::make_shared<LinearMotion>(Vec2{-1.0, 1.6}, Vec2{0.5, -0.25}));
+  const int circle = world.AddStatic(Circle{{-0.6, 1.2}, 0.15});
+  ASSERT_EQ(std::vector<int>({rect, disc, circle}), std::vector<int>({0, 1, 2}));
+  Trace trace = MakeTrace(scenario, 4);
+  trace.collisions = {CollisionEvent{trace.frames.back().time, 1, disc, true}};
+  const json data = json::parse(EmbeddedJson(PlayerHtml(scenario, world, trace, MakeMetrics())));
+  ASSERT_EQ(data["static"].size(), 2u);
+  EXPECT_EQ(data["static"][0]["id"], rect);
+  EXPECT_EQ(data["static"][1]["id"], circle);
+  const json& moving = data["frames"][2]["mo"];
+  ASSERT_EQ(moving.size(), 1u);
+  EXPECT_EQ(moving[0]["id"], disc);
+  // Centre and velocity [m/s] of the disc at the frame's time.
+  const double t = data["frames"][2]["t"].get<double>();
+  EXPECT_NEAR(moving[0]["c"][0].get<double>(), -1.0 + 0.5 * t, 1e-4);
+  EXPECT_NEAR(moving[0]["c"][1].get<double>(), 1.6 - 0.25 * t, 1e-4);
+  EXPECT_NEAR(moving[0]["v"][0].get<double>(), 0.5, 1e-3);
+  EXPECT_NEAR(moving[0]["v"][1].get<double>(), -0.25, 1e-3);
+  // At t = 0 there is no earlier position: a forward difference.
+  EXPECT_NEAR(data["frames"][0]["mo"][0]["v"][0].get<double>(), 0.5, 1e-3);
+  ASSERT_EQ(data["collisions"].size(), 1u);
+  EXPECT_EQ(data["collisions"][0]["id"], disc);
+  EXPECT_EQ(data["collisions"][0]["moving"], true);
+  EXPECT_EQ(data["collisions"][0]["rake"], 1);
+  // Start and goal in different colours.
+  EXPECT_NE(data["colors"]["start"], data["colors"]["goal"]);
+}
+
+TEST(PlayerHtmlTest, ZoomFollowInsetLegendAndTestHooks) {
+  const ScenarioDef scenario = MakeScenario();
+  const std::string html = PlayerHtml(scenario, MakeWorld(), MakeTrace(scenario, 4), MakeMetrics());
+  for (const char* control :
+       {"id=\"zoom-in\"", "id=\"zoom-out\"", "id=\"zoom-robot\"", "id=\"follow\"",
+        "id=\"inset-mode\"", "id=\"inset\"", "id=\"legend\"", "id=\"find-id\"",
+        "<details id=\"legend-box\" open>", "<details id=\"result-box\" open>"}) {
+    EXPECT_NE(html.find(control), std::string::npos) << control;
+  }
+  // The legend lists the d_min line and the virtual circles, each with its layer toggle.
+  const std::string legend = html.substr(html.find("id=\"legend\""));
+  for (const char* entry :
+       {"</svg>d_min line to goal<", "</svg>virtual circles<", "</svg>velocity, trail<",
+        "</svg>obstacle ids<", "</svg>start<", "</svg>goal<", "</svg>collision<"}) {
+    EXPECT_NE(legend.find(entry), std::string::npos) << entry;
+  }
+  // Start and goal swatches in their own colours.
+  EXPECT_NE(legend.find("fill=\"#ffc400\""), std::string::npos);
+  EXPECT_NE(legend.find("fill=\"#d62728\""), std::string::npos);
+  for (const char* layer :
+       {"id=\"show-dmin\"", "id=\"show-virtual\"", "id=\"show-trails\"", "id=\"show-ids\""}) {
+    EXPECT_EQ(Count(html, layer), 1) << layer;
+  }
+  // Test hooks: the error recorder runs first (in <head>, before the data and the player),
+  // the address keys, window.centibugPlayer and the state attributes.
+  const std::size_t recorder = html.find("data-errors");
+  ASSERT_NE(recorder, std::string::npos);
+  EXPECT_LT(recorder, html.find("<body>"));
+  EXPECT_LT(html.find("console.error = function"), html.find("id=\"run-data\""));
+  for (const char* hook :
+       {"window.centibugPlayer = {", "seek: (t) =>", "'data-frame'", "'data-time'", "'data-ready'",
+        "q.follow", "q.zoom", "q.inset", "q.frame", "q.t", "hashchange"}) {
+    EXPECT_NE(html.find(hook), std::string::npos) << hook;
+  }
+  // Still self-contained: three scripts (recorder, data, player), nothing loaded.
+  EXPECT_EQ(Count(html, "</script>"), 3);
+  EXPECT_EQ(html.find("src="), std::string::npos);
+  EXPECT_EQ(html.find("http"), std::string::npos);
+}
+
 class WriteRunOutputsTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -533,6 +764,33 @@ TEST_F(WriteRunOutputsTest, WritesFourFilesAndNoTemporaries) {
   std::stringstream content;
   content << in.rdbuf();
   EXPECT_EQ(content.str(), TraceCsv(trace));
+}
+
+TEST_F(WriteRunOutputsTest, TraceStrideThinsOnlyTheCsv) {
+  const ScenarioDef scenario = MakeScenario();
+  const World world = MakeWorld();
+  const Trace trace = MakeTrace(scenario, 9);
+  OutputOptions options;
+  options.trace_stride = 4;
+  WriteRunOutputs((dir_ / "thin").string(), scenario, world, trace, MakeMetrics(), options);
+  WriteRunOutputs((dir_ / "full").string(), scenario, world, trace, MakeMetrics());
+  const auto read = [](const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream content;
+    content << in.rdbuf();
+    return content.str();
+  };
+  EXPECT_EQ(read(dir_ / "thin" / "trace.csv"), TraceCsv(trace, 4));
+  EXPECT_EQ(Split(read(dir_ / "thin" / "trace.csv"), '\n').size(), 1u + 3u + 1u);  // 4, 8, 9
+  EXPECT_EQ(read(dir_ / "full" / "trace.csv"), TraceCsv(trace));
+  for (const char* name : {"result.json", "snapshots.svg", "player.html"}) {
+    EXPECT_EQ(read(dir_ / "thin" / name), read(dir_ / "full" / name)) << name;
+  }
+  options.trace_stride = 0;
+  EXPECT_THROW(
+      WriteRunOutputs((dir_ / "zero").string(), scenario, world, trace, MakeMetrics(), options),
+      std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "zero" / "trace.csv"));
 }
 
 TEST_F(WriteRunOutputsTest, ThrowsNamingThePathWhenTheDirectoryIsAFile) {

@@ -31,6 +31,7 @@ struct RunOptions {
   std::string out_dir = "out";
   std::string data_dir;
   bool quiet = false;
+  std::uint64_t trace_stride = 1;
 };
 
 /// Accepts only decimal digits that fit in 64 bits: CLI11 would otherwise let "-3" wrap
@@ -131,7 +132,9 @@ int Execute(const RunOptions& options) {
     return kExitBadInput;
   }
   try {
-    WriteRunOutputs(options.out_dir, scenario, world, trace, metrics);
+    OutputOptions output_options;
+    output_options.trace_stride = static_cast<std::size_t>(options.trace_stride);
+    WriteRunOutputs(options.out_dir, scenario, world, trace, metrics, output_options);
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: writing {}: {}\n", options.out_dir, e.what());
     return kExitBadInput;
@@ -160,6 +163,7 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
       "collision, timeout), 1 = bad input or I/O error (nothing is written).\n"
       "Examples:\n"
       "  centibug run --out out/default\n"
+      "  centibug run --trace-stride 10 --out out/thin   # trace.csv with every 10th step\n"
       "  centibug run scenarios/open_field.yaml --planner mcsb --seed 7 --out out/open");
   run->add_option("scenario", options->scenario_path,
                   "Scenario YAML file (default: the built-in default scenario)");
@@ -174,6 +178,14 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   run->add_option("--out", options->out_dir, "Output folder, created if needed")
       ->capture_default_str();
   run->add_option("--data-dir", options->data_dir, kDataDirHelp);
+  run->add_option("--trace-stride", options->trace_stride,
+                  "Write every N-th step to trace.csv, and the last one (1 = every step). "
+                  "moved_m, turned_rad and collisions are then sums, min_clearance_m the "
+                  "minimum, over the steps since the previous row; result.json, its "
+                  "trace_hash and the pictures do not change")
+      ->check(Uint64Validator())
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}))
+      ->capture_default_str();
   run->add_flag("--quiet,-q", options->quiet,
                 "Print nothing on success (errors still go to stderr)");
   run->callback([run, options, exit_code]() {

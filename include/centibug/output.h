@@ -2,6 +2,7 @@
 // All are pure functions of (scenario, world, trace, metrics).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -14,14 +15,22 @@ namespace centibug {
 
 std::string ResultJson(const ScenarioDef& scenario, const Metrics& metrics);
 /// One row per step: step, time, command, per-rake x, y, heading, clearance, collisions.
-std::string TraceCsv(const Trace& trace);
+/// `stride` N > 1 thins it to the frames of steps N, 2N, ... and the last frame; each row's
+/// moved_m, turned_rad and collisions are then sums, and min_clearance_m the minimum, over
+/// the steps since the previous row (stride 1 = one row per step, the same numbers).
+/// Throws std::invalid_argument for stride 0.
+std::string TraceCsv(const Trace& trace, std::size_t stride = 1);
 /// The paper's Figure 12 style: a grid of `panels` snapshots of one run. Static obstacles
-/// green, moving grey, start and goal red circles, the travelled path black, every rake
-/// drawn with its virtual circle.
+/// green, moving grey (with their id and a velocity arrow), start yellow, goal red, the
+/// travelled path black, every rake drawn with its virtual circle. Each panel has a scale
+/// bar and, when the robot is small in the panel, a magnified inset around it; a legend
+/// under the panels names every symbol.
 std::string SnapshotsSvg(const ScenarioDef& scenario, const World& world, const Trace& trace,
                          int panels = 12);
-/// One self-contained HTML file (no network): play, pause, scrub; overlays for open points,
-/// sub-goals, the critical point and d_min.
+/// One self-contained HTML file (no network): play, pause, scrub, zoom, follow the robot, an
+/// inset (magnified robot or overview); overlays for open points, sub-goals, the critical
+/// point, d_min and virtual circles; obstacle ids, velocity arrows and trails. The page
+/// honours "#t=SECONDS" (and more, see docs/outputs.md) and exposes window.centibugPlayer.
 std::string PlayerHtml(const ScenarioDef& scenario, const World& world, const Trace& trace,
                        const Metrics& metrics);
 
@@ -33,8 +42,10 @@ struct ComparedRun {
   Metrics metrics;
 };
 /// Every run's head path overlaid on the scene, each in its own colour, with a legend giving
-/// outcome, path length, TC and collisions. `reference` (may be empty) is drawn dashed as the
-/// optimal path of length `reference_length_m`; ratios in the legend are to that length.
+/// outcome, path length, TC and collisions. Paths that coincide are drawn as nested strokes
+/// (wider first) and the legend says which runs share a path. `reference` (may be empty) is drawn
+/// dashed as the optimal path of length `reference_length_m`; ratios in the legend are to that
+/// length.
 std::string CompareSvg(const ScenarioDef& scenario, const World& world,
                        const std::vector<ComparedRun>& runs, const std::vector<Vec2>& reference,
                        double reference_length_m);
@@ -44,9 +55,16 @@ std::string CompareSvg(const ScenarioDef& scenario, const World& world,
 /// Throws std::runtime_error naming the file.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
+/// Choices for WriteRunOutputs; the defaults give the full outputs.
+struct OutputOptions {
+  /// trace.csv keeps every `trace_stride`-th step and the last (see TraceCsv); >= 1.
+  std::size_t trace_stride = 1;
+};
+
 /// Writes the four files into `out_dir` (created if needed). Each file is written to a
-/// temporary name and renamed, so nothing is left half-written. Throws std::runtime_error.
+/// temporary name and renamed, so nothing is left half-written. Throws std::runtime_error
+/// (std::invalid_argument for a trace_stride of 0, before anything is written).
 void WriteRunOutputs(const std::string& out_dir, const ScenarioDef& scenario, const World& world,
-                     const Trace& trace, const Metrics& metrics);
+                     const Trace& trace, const Metrics& metrics, const OutputOptions& options = {});
 
 }  // namespace centibug

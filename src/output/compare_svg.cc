@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "centibug/output.h"
 #include "output/render_common.h"
@@ -42,6 +46,68 @@ Aabb CombinedExtent(const World& world, const std::vector<ComparedRun>& runs) {
   return extent;
 }
 
+/// Drawn paths closer than about this many pixels look like one line.
+constexpr double kCoincidePx = 1.5;
+/// Runs that share at least this share of one's drawn path are nested (wider below).
+constexpr double kOverlapShare = 0.5;
+/// ... and called "the same path" when each covers this share of the other.
+constexpr double kSameShare = 0.95;
+constexpr double kThinWidth = 1.6;  ///< [px] the top (or a lone) path
+constexpr double kWidthStep = 2.0;  ///< [px] wider per path nested below it
+
+/// A drawn path as cells of kCoincidePx pixels, with the path resampled every pixel.
+struct PathCells {
+  std::vector<std::pair<std::int64_t, std::int64_t>> samples;
+  std::unordered_set<std::uint64_t> cells;
+};
+
+std::uint64_t CellKey(std::int64_t x, std::int64_t y) {
+  return (static_cast<std::uint64_t>(x) << 32) ^ (static_cast<std::uint64_t>(y) & 0xffffffffULL);
+}
+
+PathCells Cells(const std::vector<Vec2>& px) {
+  PathCells out;
+  const auto add = [&out](Vec2 p) {
+    const auto cx = static_cast<std::int64_t>(std::floor(p.x / kCoincidePx));
+    const auto cy = static_cast<std::int64_t>(std::floor(p.y / kCoincidePx));
+    out.samples.emplace_back(cx, cy);
+    out.cells.insert(CellKey(cx, cy));
+  };
+  if (!px.empty()) add(px.front());
+  for (std::size_t i = 0; i + 1 < px.size(); ++i) {
+    const double length = Distance(px[i], px[i + 1]);
+    const int steps = static_cast<int>(std::min(1e6, std::ceil(length)));
+    for (int k = 1; k <= steps; ++k) {
+      add(px[i] + (px[i + 1] - px[i]) * (static_cast<double>(k) / steps));
+    }
+  }
+  return out;
+}
+
+/// Share of a's samples that lie within a cell of b's path (or a neighbouring cell).
+double Covered(const PathCells& a, const PathCells& b) {
+  if (a.samples.empty()) return 0.0;
+  std::size_t hit = 0;
+  for (const auto& [x, y] : a.samples) {
+    bool near = false;
+    for (std::int64_t dx = -1; dx <= 1 && !near; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1 && !near; ++dy)
+        near = b.cells.count(CellKey(x + dx, y + dy)) > 0;
+    }
+    hit += near ? 1 : 0;
+  }
+  return static_cast<double>(hit) / static_cast<double>(a.samples.size());
+}
+
+std::string JoinLabels(const std::vector<std::string>& labels) {
+  std::string out;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (i > 0) out += i + 1 == labels.size() ? " and " : ", ";
+    out += labels[i];
+  }
+  return out;
+}
+
 std::string LegendText(const ComparedRun& run, double reference_length_m) {
   const Metrics& m = run.metrics;
   std::string text =
@@ -73,7 +139,54 @@ std::string CompareSvg(const ScenarioDef& scenario, const World& world,
   to_px.offset_x = kMargin + (kDrawWidth - extent_w * to_px.scale) / 2.0;
   to_px.offset_y = kMargin + kTitle + (draw_h - extent_h * to_px.scale) / 2.0;
 
-  const std::size_t legend_lines = runs.size() + (reference.empty() ? 0 : 1);
+  std::vector<std::vector<Vec2>> paths;
+  std::vector<PathCells> cells;
+  for (const ComparedRun& run : runs) {
+    const Trace& trace = *run.trace;
+    const std::size_t last = output_detail::StateCount(trace) - 1;
+    paths.push_back(to_px(output_detail::HeadPath(trace, last, 0.5 / to_px.scale)));
+    cells.push_back(Cells(paths.back()));
+  }
+  // Paths that share much of their drawn line are nested: groups (union-find) of runs that
+  // overlap, the first of a group drawn widest and each later one narrower on top of it, so
+  // that every colour shows. The legend names the runs whose paths coincide.
+  const std::size_t n = runs.size();
+  std::vector<std::size_t> group(n);
+  std::iota(group.begin(), group.end(), std::size_t{0});
+  const auto root = [&group](std::size_t k) {
+    while (group[k] != k) k = group[k] = group[group[k]];
+    return k;
+  };
+  std::vector<std::vector<std::string>> same(n), on(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 1; b < n; ++b) {
+      const double ab = Covered(cells[a], cells[b]);
+      const double ba = Covered(cells[b], cells[a]);
+      if (std::max(ab, ba) >= kOverlapShare) group[root(b)] = root(a);
+      if (ab >= kSameShare && ba >= kSameShare) {
+        same[a].push_back(runs[b].label);
+        same[b].push_back(runs[a].label);
+      } else if (ab >= kSameShare) {
+        on[a].push_back(runs[b].label);
+      } else if (ba >= kSameShare) {
+        on[b].push_back(runs[a].label);
+      }
+    }
+  }
+  std::vector<double> widths(n, kThinWidth);
+  for (std::size_t a = 0; a < n; ++a) {
+    std::size_t later = 0;  // members of a's group after a: drawn on top of it
+    for (std::size_t b = a + 1; b < n; ++b) later += root(b) == root(a) ? 1 : 0;
+    widths[a] = kThinWidth + kWidthStep * static_cast<double>(later);
+  }
+  // Widest first; equal widths keep the run order.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&widths](std::size_t a, std::size_t b) { return widths[a] > widths[b]; });
+  const bool nested =
+      std::any_of(widths.begin(), widths.end(), [](double w) { return w > kThinWidth; });
+  const std::size_t legend_lines = runs.size() + (reference.empty() ? 0 : 1) + (nested ? 1 : 0);
   const double width = 2.0 * kMargin + kDrawWidth;
   const double legend_top = kMargin + kTitle + draw_h + kMargin;
   const double height = legend_top + static_cast<double>(legend_lines) * kLegendLine + kMargin;
@@ -99,14 +212,15 @@ std::string CompareSvg(const ScenarioDef& scenario, const World& world,
   const auto dash_of = [](std::size_t k) {
     return std::string(kRunDashes[(k / kRunColours.size()) % kRunDashes.size()]);
   };
-  for (std::size_t k = 0; k < runs.size(); ++k) {
+  for (const std::size_t k : order) {
     const Trace& trace = *runs[k].trace;
-    const std::size_t last = output_detail::StateCount(trace) - 1;
-    const std::vector<Vec2> path = output_detail::HeadPath(trace, last, 0.5 / to_px.scale);
-    svg.BeginGroup({{"class", "run"}, {"data-planner", runs[k].label}});
-    svg.Polyline(to_px(path), Stroke(colour_of(k), 1.6, dash_of(k)));
-    const Vec2 end = to_px(path.back());
-    svg.Circle(end.x, end.y, 3.0, Fill(colour_of(k), "#ffffff", 0.6));
+    svg.BeginGroup({{"class", "run"},
+                    {"data-planner", runs[k].label},
+                    {"data-width", output_detail::Px(widths[k])}});
+    svg.Polyline(paths[k], Stroke(colour_of(k), widths[k], dash_of(k)));
+    const Vec2 end = paths[k].back();
+    svg.Circle(end.x, end.y, 3.0 + widths[k] / 2.0 - kThinWidth / 2.0,
+               Fill(colour_of(k), "#ffffff", 0.6));
     for (const output_detail::CollisionMark& mark : output_detail::CollisionMarks(trace)) {
       output_detail::DrawMarker(svg, to_px(mark.position), Palette::kCollision, false);
     }
@@ -116,14 +230,18 @@ std::string CompareSvg(const ScenarioDef& scenario, const World& world,
   const Problem& problem = runs.front().trace->problem;
   const Vec2 start = to_px(problem.start);
   const Vec2 goal = to_px(problem.goal);
-  svg.Circle(start.x, start.y, 4.0, Fill(Palette::kStartGoal, "#7f0000", 0.6));
+  svg.Circle(start.x, start.y, 4.0, Fill(Palette::kStart, Palette::kStartStroke, 0.8));
   svg.Circle(goal.x, goal.y, std::max(4.0, problem.goal_tolerance * to_px.scale),
-             Fill(Palette::kStartGoal, "#7f0000", 0.6));
+             Fill(Palette::kStartGoal, Palette::kGoalStroke, 0.6));
 
   double y = legend_top;
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    svg.Line(kMargin, y + 9.0, kMargin + 28.0, y + 9.0, Stroke(colour_of(k), 2.5, dash_of(k)));
-    svg.Text(kMargin + 36.0, y + 13.0, LegendText(runs[k], reference_length_m), 12.0);
+    svg.Line(kMargin, y + 9.0, kMargin + 28.0, y + 9.0,
+             Stroke(colour_of(k), std::min(std::max(2.5, widths[k]), 8.0), dash_of(k)));
+    std::string text = LegendText(runs[k], reference_length_m);
+    if (!same[k].empty()) text += "; same path as " + JoinLabels(same[k]);
+    if (!on[k].empty()) text += "; on the path of " + JoinLabels(on[k]);
+    svg.Text(kMargin + 36.0, y + 13.0, text, 12.0);
     y += kLegendLine;
   }
   if (!reference.empty()) {
@@ -132,6 +250,13 @@ std::string CompareSvg(const ScenarioDef& scenario, const World& world,
              fmt::format("optimal reference (full knowledge, disc of radius r): {:.2f} m",
                          reference_length_m),
              12.0);
+    y += kLegendLine;
+  }
+  if (nested) {
+    svg.BeginGroup({{"class", "coincide-note"}});
+    svg.Text(kMargin, y + 13.0,
+             "Paths that coincide are drawn nested: the earlier planner wider, underneath.", 12.0);
+    svg.EndGroup();
   }
   return svg.Finish();
 }

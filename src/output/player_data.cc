@@ -45,10 +45,21 @@ json ShapeJson(const Shape& shape) {
       shape);
 }
 
-json MovingAt(const World& world, double t) {
+/// A shape with the simulator's obstacle id: {"id": 3, "poly": ...} or {"id": 3, "circle": ...}.
+json ShapeWithId(int id, const Shape& shape) {
+  json out = ShapeJson(shape);
+  out["id"] = id;
+  return out;
+}
+
+/// Moving obstacles at t: id, shape, centre "c" and velocity "v" [m/s].
+json MovingJson(const World& world, double t, double h) {
   json out = json::array();
-  for (const PlacedObstacle& obstacle : world.ObstaclesAt(t)) {
-    if (obstacle.moving) out.push_back(ShapeJson(obstacle.shape));
+  for (const MovingState& m : MovingAt(world, t, h)) {
+    json o = ShapeWithId(m.id, m.shape);
+    o["c"] = Point(m.centre);
+    o["v"] = {std::round(m.velocity.x * 1e3) / 1e3, std::round(m.velocity.y * 1e3) / 1e3};
+    out.push_back(std::move(o));
   }
   return out;
 }
@@ -61,11 +72,11 @@ std::size_t EstimateFrameBytes(const Frame& frame, std::size_t moving) {
   for (const double range : frame.scan_ranges) returns += std::isfinite(range) ? 1 : 0;
   return 100 + o.mode.size() + 26 * frame.rakes.size() +
          16 * (o.open_points.size() + o.sub_goals.size() + returns) +
-         26 * o.virtual_obstacles.size() + 100 * moving;
+         26 * o.virtual_obstacles.size() + 140 * moving;
 }
 
 json StateJson(const World& world, const Trace& trace, const RangeSensorDef& sensor,
-               std::size_t state) {
+               std::size_t state, double velocity_h) {
   json f = json::object();
   f["t"] = Number(StateTime(trace, state));
   json rakes = json::array();
@@ -73,7 +84,7 @@ json StateJson(const World& world, const Trace& trace, const RangeSensorDef& sen
     rakes.push_back({Coord(pose.position.x), Coord(pose.position.y), Angle(pose.heading)});
   }
   f["r"] = rakes;
-  if (world.moving_count() > 0) f["mo"] = MovingAt(world, StateTime(trace, state));
+  if (world.moving_count() > 0) f["mo"] = MovingJson(world, StateTime(trace, state), velocity_h);
   const Frame* frame = StateFrame(trace, state);
   if (frame == nullptr) {
     f["step"] = 0;
@@ -121,7 +132,7 @@ json PlayerData(const ScenarioDef& scenario, const World& world, const Trace& tr
                     Coord(extent.max.y)};
   json statics = json::array();
   for (const PlacedObstacle& obstacle : world.ObstaclesAt(0.0)) {
-    if (!obstacle.moving) statics.push_back(ShapeJson(obstacle.shape));
+    if (!obstacle.moving) statics.push_back(ShapeWithId(obstacle.id, obstacle.shape));
   }
   data["static"] = statics;
   json grid = json::array();
@@ -148,7 +159,12 @@ json PlayerData(const ScenarioDef& scenario, const World& world, const Trace& tr
   colours["static_stroke"] = Palette::kStaticStroke;
   colours["moving_fill"] = Palette::kMovingFill;
   colours["moving_stroke"] = Palette::kMovingStroke;
-  colours["start_goal"] = Palette::kStartGoal;
+  colours["start_goal"] = Palette::kStartGoal;  // the goal (the name predates kStart)
+  colours["goal"] = Palette::kStartGoal;
+  colours["goal_stroke"] = Palette::kGoalStroke;
+  colours["start"] = Palette::kStart;
+  colours["start_stroke"] = Palette::kStartStroke;
+  colours["velocity"] = Palette::kVelocity;
   colours["path"] = Palette::kPath;
   colours["rake_fill"] = Palette::kRakeFill;
   colours["rake_stroke"] = Palette::kRakeStroke;
@@ -171,11 +187,13 @@ json PlayerData(const ScenarioDef& scenario, const World& world, const Trace& tr
   const std::size_t stride = std::max<std::size_t>(1, (bytes + frame_budget - 1) / frame_budget);
   const std::size_t last_state = StateCount(trace) - 1;
   json frames = json::array();
+  // Velocities by a difference over one simulation step (0.05 s if dt is unusable).
+  const double velocity_h = std::isfinite(problem.dt) && problem.dt > 0.0 ? problem.dt : 0.05;
   for (std::size_t state = 0; state <= last_state; state += stride) {
-    frames.push_back(StateJson(world, trace, problem.sensor, state));
+    frames.push_back(StateJson(world, trace, problem.sensor, state, velocity_h));
   }
   if (last_state % stride != 0)
-    frames.push_back(StateJson(world, trace, problem.sensor, last_state));
+    frames.push_back(StateJson(world, trace, problem.sensor, last_state, velocity_h));
   data["frames"] = frames;
   data["frame_stride"] = stride;
   data["total_frames"] = trace.frames.size();
@@ -199,8 +217,11 @@ json PlayerData(const ScenarioDef& scenario, const World& world, const Trace& tr
 
   json collisions = json::array();
   for (const CollisionMark& mark : CollisionMarks(trace)) {
-    collisions.push_back(
-        {{"t", Number(mark.time)}, {"p", Point(mark.position)}, {"moving", mark.moving}});
+    collisions.push_back({{"t", Number(mark.time)},
+                          {"p", Point(mark.position)},
+                          {"moving", mark.moving},
+                          {"id", mark.obstacle_id},
+                          {"rake", mark.rake}});
   }
   data["collisions"] = collisions;
 

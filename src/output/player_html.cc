@@ -38,7 +38,9 @@ std::string PlayerHtml(const ScenarioDef& scenario, const World& world, const Tr
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   html += "<title>centibug: " + output_detail::XmlEscape(scenario.name) + "</title>\n";
-  html += "<style>";
+  html += "<script>";
+  html += output_detail::PlayerErrorScript();
+  html += "</script>\n<style>";
   html += output_detail::PlayerCss();
   html += "</style>\n</head>\n<body>";
   html += output_detail::PlayerBody();

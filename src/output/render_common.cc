@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
 namespace centibug::output_detail {
 
@@ -133,10 +135,80 @@ std::vector<CollisionMark> CollisionMarks(const Trace& trace) {
     const std::vector<Pose2>& rakes =
         frame == trace.frames.end() ? StateRakes(trace, trace.frames.size()) : frame->rakes;
     if (event.rake < 0 || static_cast<std::size_t>(event.rake) >= rakes.size()) continue;
-    marks.push_back(
-        {event.time, rakes[static_cast<std::size_t>(event.rake)].position, event.moving});
+    marks.push_back({event.time, rakes[static_cast<std::size_t>(event.rake)].position, event.moving,
+                     event.obstacle_id, event.rake});
   }
   return marks;
+}
+
+Vec2 ShapeCentre(const Shape& shape) {
+  return std::visit(
+      [](const auto& s) -> Vec2 {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Polygon>) {
+          Vec2 sum{0.0, 0.0};
+          for (const Vec2& v : s.vertices) sum = sum + v;
+          return s.vertices.empty() ? sum : sum * (1.0 / static_cast<double>(s.vertices.size()));
+        } else {
+          return s.center;
+        }
+      },
+      shape);
+}
+
+std::vector<MovingState> MovingAt(const World& world, double t, double h) {
+  std::vector<MovingState> out;
+  if (world.moving_count() == 0) return out;
+  const auto moving_centres = [&world](double time) {
+    std::vector<std::pair<int, Vec2>> centres;
+    for (const PlacedObstacle& o : world.ObstaclesAt(time)) {
+      if (o.moving) centres.emplace_back(o.id, ShapeCentre(o.shape));
+    }
+    return centres;
+  };
+  const auto find = [](const std::vector<std::pair<int, Vec2>>& centres,
+                       int id) -> std::optional<Vec2> {
+    for (const auto& [other, centre] : centres) {
+      if (other == id) return centre;
+    }
+    return std::nullopt;
+  };
+  const bool can_step = h > 0.0 && std::isfinite(h);
+  const std::vector<std::pair<int, Vec2>> before =
+      can_step && t - h >= 0.0 ? moving_centres(t - h) : std::vector<std::pair<int, Vec2>>{};
+  std::vector<std::pair<int, Vec2>> after;
+  bool after_done = false;
+  for (const PlacedObstacle& o : world.ObstaclesAt(t)) {
+    if (!o.moving) continue;
+    MovingState state{o.id, o.shape, ShapeCentre(o.shape), Vec2{0.0, 0.0}};
+    if (can_step) {
+      if (const std::optional<Vec2> past = find(before, o.id)) {
+        state.velocity = (state.centre - *past) * (1.0 / h);
+      } else {
+        if (!after_done) {
+          after = moving_centres(t + h);
+          after_done = true;
+        }
+        if (const std::optional<Vec2> next = find(after, o.id)) {
+          state.velocity = (*next - state.centre) * (1.0 / h);
+        }
+      }
+    }
+    if (!std::isfinite(state.velocity.x) || !std::isfinite(state.velocity.y)) {
+      state.velocity = Vec2{0.0, 0.0};
+    }
+    out.push_back(std::move(state));
+  }
+  return out;
+}
+
+double NiceLength(double max_m) {
+  if (!(max_m > 0.0) || !std::isfinite(max_m)) return 1.0;
+  const double power = std::pow(10.0, std::floor(std::log10(max_m)));
+  for (const double m : {5.0, 2.0, 1.0}) {
+    if (m * power <= max_m) return m * power;
+  }
+  return power;
 }
 
 const char* CommandName(CommandType type) {

@@ -23,7 +23,11 @@ struct Palette {
   static constexpr std::string_view kStaticStroke = "#1b5e20";
   static constexpr std::string_view kMovingFill = "#9e9e9e";
   static constexpr std::string_view kMovingStroke = "#555555";
-  static constexpr std::string_view kStartGoal = "#d62728";
+  static constexpr std::string_view kStartGoal = "#d62728";  ///< the goal (and its stroke below)
+  static constexpr std::string_view kGoalStroke = "#7f0000";
+  /// The start: yellow, so that it is never mistaken for the red goal.
+  static constexpr std::string_view kStart = "#ffc400";
+  static constexpr std::string_view kStartStroke = "#7a5c00";
   static constexpr std::string_view kPath = "#000000";
   static constexpr std::string_view kRakeFill = "#4c78a8";
   static constexpr std::string_view kRakeStroke = "#23486e";
@@ -38,6 +42,7 @@ struct Palette {
   static constexpr std::string_view kDmin = "#d62728";
   static constexpr std::string_view kVirtualObstacle = "#ff7f0e";
   static constexpr std::string_view kCollision = "#e00000";
+  static constexpr std::string_view kVelocity = "#303030";  ///< moving obstacles' arrows
 };
 
 /// The pose of every rake at "state" k of a run: state 0 is the start (t = 0,
@@ -72,8 +77,29 @@ struct CollisionMark {
   double time = 0.0;
   Vec2 position;
   bool moving = false;
+  int obstacle_id = 0;  ///< as the simulator reports it (grids: -1 - grid index)
+  int rake = 0;
 };
 std::vector<CollisionMark> CollisionMarks(const Trace& trace);
+
+/// Centre of a shape [m]: a circle's centre, a polygon's vertex mean (for a rigid moving
+/// shape its change is the obstacle's translation).
+Vec2 ShapeCentre(const Shape& shape);
+
+/// A moving obstacle at time t: its id (the simulator's obstacle id, as in result.json
+/// reasons), its placed shape, its centre and its velocity [m/s] by a finite difference over
+/// `h` seconds (backward, or forward where the obstacle did not exist h seconds earlier;
+/// zero if it exists at t only).
+struct MovingState {
+  int id = 0;
+  Shape shape;
+  Vec2 centre;
+  Vec2 velocity;
+};
+std::vector<MovingState> MovingAt(const World& world, double t, double h);
+
+/// A "nice" scale-bar length [m] (1, 2 or 5 times a power of ten) no longer than `max_m`.
+double NiceLength(double max_m);
 
 const char* CommandName(CommandType type);
 

@@ -32,6 +32,12 @@ SvgStyle Stroke(std::string_view stroke, double width, std::string dash = "");
 void DrawShape(SvgWriter& svg, const WorldToPx& to_px, const Shape& shape, const SvgStyle& style);
 /// Static obstacles and grids in one group with the given id (for <defs> and <use>).
 void DrawStatic(SvgWriter& svg, const WorldToPx& to_px, const World& world, std::string_view id);
+/// Static obstacles and grid runs (`grid_runs`, from GridRuns over every grid) whose bounds
+/// meet `box` [m]: for magnified insets, which must not carry the whole world.
+void DrawStaticWithin(SvgWriter& svg, const WorldToPx& to_px, const World& world,
+                      const std::vector<Aabb>& grid_runs, const Aabb& box);
+/// An arrow from pixel `from` to pixel `to` with a filled head (nothing if shorter than 1 px).
+void DrawArrow(SvgWriter& svg, Vec2 from, Vec2 to, std::string_view colour, double width);
 /// A small cross (or a diamond) centred on the pixel position `p`.
 void DrawMarker(SvgWriter& svg, Vec2 p, std::string_view colour, bool diamond);
 

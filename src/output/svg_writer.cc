@@ -100,6 +100,14 @@ void SvgWriter::Text(double x, double y, std::string_view text, double font_size
       Px(x), Px(y), Px(font_size), XmlEscape(anchor), XmlEscape(weight), XmlEscape(text));
 }
 
+void SvgWriter::ColouredText(double x, double y, std::string_view text, double font_size,
+                             std::string_view fill, std::string_view anchor, bool halo) {
+  out_ += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"{}\" fill=\"{}\"",
+                      Px(x), Px(y), Px(font_size), XmlEscape(anchor), XmlEscape(fill));
+  if (halo) out_ += " stroke=\"#ffffff\" stroke-width=\"2.5\" paint-order=\"stroke\"";
+  out_ += fmt::format(">{}</text>\n", XmlEscape(text));
+}
+
 void SvgWriter::Use(std::string_view id, double x, double y) {
   out_ += fmt::format("<use xlink:href=\"#{}\" x=\"{}\" y=\"{}\"/>\n", XmlEscape(id), Px(x), Px(y));
 }

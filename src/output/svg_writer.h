@@ -38,6 +38,9 @@ class SvgWriter {
   /// Text anchored at its start (or "middle" / "end"); `text` is escaped.
   void Text(double x, double y, std::string_view text, double font_size,
             std::string_view anchor = "start", std::string_view weight = "normal");
+  /// Text in colour `fill`; `halo` adds a white outline under it, readable on any background.
+  void ColouredText(double x, double y, std::string_view text, double font_size,
+                    std::string_view fill, std::string_view anchor = "start", bool halo = false);
   /// <use> of an element defined in <defs>, translated by (x, y).
   void Use(std::string_view id, double x, double y);
   /// A clip rectangle that later groups can refer to as url(#id).

@@ -39,7 +39,8 @@ void WriteFileAtomically(const std::string& path_text, const std::string& conten
 }
 
 void WriteRunOutputs(const std::string& out_dir, const ScenarioDef& scenario, const World& world,
-                     const Trace& trace, const Metrics& metrics) {
+                     const Trace& trace, const Metrics& metrics, const OutputOptions& options) {
+  if (options.trace_stride < 1) throw std::invalid_argument("trace stride must be >= 1");
   const fs::path dir(out_dir);
   std::error_code error;
   fs::create_directories(dir, error);
@@ -50,7 +51,7 @@ void WriteRunOutputs(const std::string& out_dir, const ScenarioDef& scenario, co
   // Render everything before touching the disk: a rendering failure leaves no files.
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back("result.json", ResultJson(scenario, metrics));
-  files.emplace_back("trace.csv", TraceCsv(trace));
+  files.emplace_back("trace.csv", TraceCsv(trace, options.trace_stride));
   files.emplace_back("snapshots.svg", SnapshotsSvg(scenario, world, trace));
   files.emplace_back("player.html", PlayerHtml(scenario, world, trace, metrics));
   for (const auto& [name, content] : files) WriteFileAtomically((dir / name).string(), content);

@@ -706,7 +706,7 @@ TEST(PlayerHtmlTest, ZoomFollowInsetLegendAndTestHooks) {
   // The legend lists the d_min line and the virtual circles, each with its layer toggle.
   const std::string legend = html.substr(html.find("id=\"legend\""));
   for (const char* entry :
-       {"</svg>d_min line to goal<", "</svg>virtual circles<", "</svg>velocity, trail<",
+       {"</svg>d_min line to goal<", "</svg>virtual circles<", "</svg>velocity 1 s, trail 3 s<",
         "</svg>obstacle ids<", "</svg>start<", "</svg>goal<", "</svg>collision<"}) {
     EXPECT_NE(legend.find(entry), std::string::npos) << entry;
   }

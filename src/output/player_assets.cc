@@ -148,7 +148,7 @@ std::string Legend() {
   const Item items[] = {
       {"", "box", P::kStaticFill, P::kStaticStroke, "static obstacle"},
       {"", "box", P::kMovingFill, P::kMovingStroke, "moving obstacle"},
-      {"trails", "arrow", P::kVelocity, "", "velocity, trail"},
+      {"trails", "arrow", P::kVelocity, "", "velocity 1 s, trail 3 s"},
       {"ids", "id", "#000", "", "obstacle ids"},
       {"", "disc", P::kStart, P::kStartStroke, "start"},
       {"", "disc", P::kStartGoal, P::kGoalStroke, "goal"},
@@ -273,7 +273,7 @@ std::string_view PlayerScript() {
   const caches = {};
   const endTime = frames.length ? frames[frames.length - 1].t : 0;
   const TRAIL_S = 3.0;   // trail length of moving obstacles [s]
-  const ARROW_S = 2.0;   // a velocity arrow ends where the obstacle will be in this many seconds
+  const ARROW_S = 1.0;   // a velocity arrow ends where the obstacle will be in this many seconds
 
   // Scans may be recorded only every few steps: show the latest one at or before a frame.
   const lastScan = [];
@@ -733,7 +733,8 @@ std::string_view PlayerScript() {
       row('sim time', num(m.sim_time_s, 2) + ' s') +
       row('steps', m.steps) +
       row('collisions', m.collisions + (data.collisions.length ? ' (obstacle ' +
-        data.collisions.map((c) => '<a class="obstacle" data-obstacle="' + c.id + '">' + c.id + '</a>').join(', ') + ')' : '')) +
+        data.collisions.map((c) => c.id).filter((id, i, all) => all.indexOf(id) === i)
+          .map((id) => '<a class="obstacle" data-obstacle="' + id + '">' + id + '</a>').join(', ') + ')' : '')) +
       row('min clearance', m.min_clearance_m === null ? 'none within 10 m' : num(m.min_clearance_m, 3) + ' m') +
       (data.frame_stride > 1 ? row('frames shown', 'every ' + data.frame_stride + ' of ' + data.total_frames) : '');
     document.querySelectorAll('a.obstacle').forEach((a) => a.addEventListener('click', (e) => {

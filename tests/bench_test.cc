@@ -293,6 +293,61 @@ TEST(BenchMovingAi, ScenFilesGoThroughTheOneStrictReader) {
   }
 }
 
+// Without `scen`, the .scen file is found under the random-1 name of ../shared/data or under
+// MovingAI's own name <map>.map.scen, in <maps>/../scen/ or beside the map.
+TEST(BenchMovingAi, FindsScenFilesUnderMovingAisOwnName) {
+  namespace fs = std::filesystem;
+  const fs::path data = fs::path(::testing::TempDir()) / "bench_test_scen_names";
+  fs::remove_all(data);
+  fs::create_directories(data / "maps");
+  fs::create_directories(data / "scen");
+  std::ofstream map(data / "maps/open-16-16.map");
+  map << "type octile\nheight 16\nwidth 16\nmap\n";
+  for (int row = 0; row < 16; ++row) map << std::string(16, '.') << "\n";
+  map.close();
+  const std::string scen = "version 1\n2\topen-16-16.map\t16\t16\t2\t8\t13\t8\t11\n";
+  LoadOptions options;
+  options.data_dir = data.string();
+  const auto parse = [&] {
+    return ParseSuite(
+        "planners: [mcsb]\nmovingai:\n  - {map: maps/open-16-16.map, cell_size: 0.5, rows: 1}\n",
+        "s.yaml", kSourceDir + "/suites", options);
+  };
+  // None there: the error names every place it looked.
+  try {
+    parse();
+    ADD_FAILURE() << "accepted a map without a .scen file";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "movingai[0].map") << e.what();
+    EXPECT_NE(e.message().find("open-16-16-random-1.scen"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("open-16-16.map.scen"), std::string::npos) << e.what();
+  }
+  // Beside the map, then in scen/ (which wins), then the random-1 name (which wins over both).
+  const std::vector<std::pair<fs::path, std::string>> steps = {
+      {data / "maps/open-16-16.map.scen", "open-16-16.map.scen"},
+      {data / "scen/open-16-16.map.scen", "open-16-16.map.scen"},
+      {data / "scen/open-16-16-random-1.scen", "open-16-16-random-1.scen"},
+  };
+  for (const auto& [path, name] : steps) {
+    std::ofstream(path) << scen;
+    const Suite suite = parse();
+    ASSERT_EQ(suite.cases.size(), 1u) << path;
+    EXPECT_NEAR(*suite.cases[0].octile_m, 5.5, 1e-12);
+    EXPECT_NE(suite.cases[0].yaml.find("MovingAI " + name + " row 2"), std::string::npos)
+        << suite.cases[0].yaml;
+  }
+  // The scen/ copy is the one read once it exists: a bad row there is an error in that file.
+  fs::remove(data / "scen/open-16-16-random-1.scen");
+  std::ofstream(data / "scen/open-16-16.map.scen") << "version 1\n2\topen-16-16.map\t16\t16";
+  try {
+    parse();
+    ADD_FAILURE() << "read the .scen beside the map instead of the one in scen/";
+  } catch (const InputError& e) {
+    EXPECT_EQ(fs::path(e.file()), data / "scen/open-16-16.map.scen") << e.what();
+  }
+  fs::remove_all(data);
+}
+
 // A small suite that runs in well under a second per configuration.
 Suite TinySuite() {
   return Parse(

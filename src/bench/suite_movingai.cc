@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "bench/generate_common.h"
 #include "bench/suite_internal.h"
@@ -65,7 +67,8 @@ void ParseMovingAiEntry(const Field& entry, const LoadOptions& options, Suite* s
   const std::optional<Field> scen_field = entry.Optional("scen");
   if (scen_field && maps.size() != 1) {
     scen_field->Fail("`scen` names one file, but `map` matches " + std::to_string(maps.size()) +
-                     " maps (leave `scen` out to use <maps>/../scen/<map>-random-1.scen)");
+                     " maps (leave `scen` out to use <maps>/../scen/<map>-random-1.scen or "
+                     "<map>.map.scen)");
   }
   const std::size_t cases_before = suite->cases.size();
   const std::size_t skipped_before = suite->skipped.size();
@@ -80,13 +83,26 @@ void ParseMovingAiEntry(const Field& entry, const LoadOptions& options, Suite* s
       if (!fs::is_regular_file(scen_path, error))
         scen_field->Fail("file not found: '" + scen_path + "'");
     } else {
-      scen_path =
-          (fs::path(map_path).parent_path().parent_path() / "scen" / (stem + "-random-1.scen"))
-              .string();
-      std::error_code error;
-      if (!fs::is_regular_file(scen_path, error)) {
-        map_field.Fail("no .scen file for map '" + map_path + "' (looked for '" + scen_path +
-                       "'; give `scen`)");
+      // The names a .scen file of this map goes by, first match wins: the random-1 set as in
+      // ../shared/data (<maps>/../scen/<map>-random-1.scen), then MovingAI's own naming
+      // <map>.map.scen in <maps>/../scen/ or beside the map.
+      const fs::path map_dir = fs::path(map_path).parent_path();
+      const std::string own_name = fs::path(map_path).filename().string() + ".scen";
+      const std::vector<fs::path> candidates = {
+          map_dir.parent_path() / "scen" / (stem + "-random-1.scen"),
+          map_dir.parent_path() / "scen" / own_name, map_dir / own_name};
+      std::string looked_for;
+      for (const fs::path& candidate : candidates) {
+        std::error_code error;
+        if (fs::is_regular_file(candidate, error)) {
+          scen_path = candidate.string();
+          break;
+        }
+        looked_for += (looked_for.empty() ? "'" : ", '") + candidate.string() + "'";
+      }
+      if (scen_path.empty()) {
+        map_field.Fail("no .scen file for map '" + map_path + "' (looked for " + looked_for +
+                       "; give `scen`)");
       }
     }
     const OccupancyGrid grid = LoadMovingAiMap(map_path, cell_size, Vec2{0.0, 0.0});

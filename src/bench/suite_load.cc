@@ -29,7 +29,7 @@ std::vector<std::string> ExpandGlob(const std::string& pattern, const Field& fie
   const std::string leaf = path.filename().string();
   if (leaf.find_first_of("*?[") == std::string::npos) {
     std::error_code error;
-    if (!fs::is_regular_file(path, error)) field.Fail("file not found: '" + pattern + "'");
+    if (!fs::is_regular_file(path, error)) field.Fail("file not found: '" + ClipValue(pattern, 200) + "'");
     return {pattern};
   }
   fs::path dir = path.parent_path();
@@ -42,7 +42,7 @@ std::vector<std::string> ExpandGlob(const std::string& pattern, const Field& fie
     if (fnmatch(leaf.c_str(), name.c_str(), 0) == 0) found.push_back((dir / name).string());
   }
   if (error) field.Fail("cannot list folder '" + dir.string() + "': " + error.message());
-  if (found.empty()) field.Fail("no file matches '" + pattern + "'");
+  if (found.empty()) field.Fail("no file matches '" + ClipValue(pattern, 200) + "'");
   std::sort(found.begin(), found.end());
   return found;
 }
@@ -163,7 +163,7 @@ std::vector<PlannerEntry> ParsePlanners(const Field& field) {
   std::vector<PlannerEntry> planners;
   if (field.node().IsScalar()) {
     if (field.String() != "all") {
-      field.Fail("expected 'all' or a list of planners, got '" + field.String() + "'");
+      field.Fail("expected 'all' or a list of planners, got '" + ClipValue(field.String()) + "'");
     }
     for (const PlannerInfo& info : PlannerRegistry())
       planners.push_back({info.name, info.name, {}});
@@ -180,7 +180,7 @@ std::vector<PlannerEntry> ParsePlanners(const Field& field) {
     if (info == nullptr) {
       std::string known;
       for (const PlannerInfo& p : PlannerRegistry()) known += (known.empty() ? "" : ", ") + p.name;
-      type.Fail("unknown planner '" + entry.type + "' (expected one of: " + known + ")");
+      type.Fail("unknown planner '" + ClipValue(entry.type) + "' (expected one of: " + known + ")");
     }
     entry.name = entry.type;
     const std::optional<Field> name_field =

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "centibug/errors.h"
 #include "centibug/planner.h"
 #include "planners/family.h"
 #include "planners/mcsb.h"
@@ -106,8 +107,8 @@ PlannerParams ResolveParams(const PlannerInfo& info, const PlannerParams& given)
     if (spec == info.params.end()) {
       std::ostringstream known;
       for (const ParamSpec& s : info.params) known << (known.tellp() > 0 ? ", " : "") << s.name;
-      throw std::invalid_argument("unknown parameter '" + name + "' for planner '" + info.name +
-                                  "' (expected one of: " + known.str() + ")");
+      throw std::invalid_argument("unknown parameter '" + ClipValue(name) + "' for planner '" +
+                                  info.name + "' (expected one of: " + known.str() + ")");
     }
     const bool special = spec->special_value && value == *spec->special_value;
     if (!special && (!std::isfinite(value) || value < spec->min_value || value > spec->max_value)) {

@@ -34,7 +34,7 @@ CrowdDef ParseCrowd(const Field& crowd, const std::string& base_dir, const LoadO
   const Field type = crowd.Required("type");
   CrowdDef def;
   def.type = type.String();
-  if (def.type != "eth") type.Fail("unknown crowd type '" + def.type + "' (expected: eth)");
+  if (def.type != "eth") type.Fail("unknown crowd type '" + ClipValue(def.type) + "' (expected: eth)");
   crowd.ExpectKeys({"type", "file", "radius", "time_offset", "translate", "rotate_deg", "region",
                     "max_pedestrians"});
   const Field file = crowd.Required("file");
@@ -72,7 +72,7 @@ CrowdDef ParseCrowd(const Field& crowd, const std::string& base_dir, const LoadO
   }
   if (discs.empty()) {
     (region ? *region : crowd)
-        .Fail("no pedestrian of '" + def.file + "' appears during the run" +
+        .Fail("no pedestrian of '" + ClipValue(def.file, 200) + "' appears during the run" +
               (region ? " inside the region" : "") + " (track times shifted by time_offset " +
               FormatNumber(crowd_options.time_offset) + " s)");
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "centibug/motion_models.h"
+#include "centibug/errors.h"
 #include "scenario/parse.h"
 #include "scenario/ranges.h"
 
@@ -38,7 +39,7 @@ std::string ParseLocalShape(const Field& shape, Shape* out) {
     shape.ExpectKeys({"type", "vertices"});
     *out = ParsePolygonVertices(shape.Required("vertices"));
   } else {
-    type.Fail("unknown shape type '" + name + "' (expected one of: rectangle, circle, polygon)");
+    type.Fail("unknown shape type '" + ClipValue(name) + "' (expected one of: rectangle, circle, polygon)");
   }
   return name;
 }
@@ -161,7 +162,7 @@ MovingObstacleDef ParseMovingObstacle(const Field& entry) {
     } else if (def.motion_type == "track") {
       def.motion = ParseTrack(motion, &def.description);
     } else {
-      type.Fail("unknown motion type '" + def.motion_type +
+      type.Fail("unknown motion type '" + ClipValue(def.motion_type) +
                 "' (expected one of: constant, waypoints, bounce, track)");
     }
   } catch (const std::invalid_argument& error) {

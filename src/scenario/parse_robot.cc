@@ -35,7 +35,7 @@ ChainDef ParseRobot(const Field& robot) {
       {"rakes", "rake", "hitch_spacing", "speed", "turn_rate_deg", "max_joint_angle_deg"});
   ChainDef def;
   if (const std::optional<Field> rakes = robot.Optional("rakes")) {
-    def.rakes = static_cast<int>(rakes->Integer(1, 1000));
+    def.rakes = static_cast<int>(rakes->Integer(1, kMaxRakes));
   }
   if (const std::optional<Field> rake = robot.Optional("rake")) def.rake = ParseRake(*rake);
   def.hitch_spacing =

@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "centibug/errors.h"
 #include "scenario/parse.h"
 #include "scenario/ranges.h"
 
@@ -35,7 +36,7 @@ PlannerSpec ParsePlanner(const std::optional<Field>& planner) {
         for (const PlannerInfo& info : PlannerRegistry()) {
           names += (names.empty() ? "" : ", ") + info.name;
         }
-        type->Fail("unknown planner '" + spec.type + "' (expected one of: " + names + ")");
+        type->Fail("unknown planner '" + ClipValue(spec.type) + "' (expected one of: " + names + ")");
       }
     }
     params = planner->Optional("params");

@@ -47,7 +47,7 @@ std::string ExistingFile(const Field& file, const std::string& base_dir, const L
   const std::string resolved = ResolvePath(written, base_dir, options);
   std::error_code error;
   if (!std::filesystem::is_regular_file(resolved, error)) {
-    file.Fail(kind + " file not found: '" + resolved + "'" +
+    file.Fail(kind + " file not found: '" + ClipValue(resolved, 200) + "'" +
               (written.starts_with("data:") ? " (data: paths resolve against the data directory, "
                                               "--data-dir or CENTIBUG_DATA)"
                                             : ""));
@@ -83,7 +83,7 @@ ObstacleDef ParseObstacle(const Field& obstacle) {
   if (name == "rectangle") return ParseRectangle(obstacle);
   if (name == "polygon") return ParsePolygon(obstacle);
   if (name == "circle") return ParseCircle(obstacle);
-  type.Fail("unknown obstacle type '" + name + "' (expected one of: rectangle, polygon, circle)");
+  type.Fail("unknown obstacle type '" + ClipValue(name) + "' (expected one of: rectangle, polygon, circle)");
 }
 
 MapDef ParseMap(const Field& map, const std::string& base_dir, const LoadOptions& options) {
@@ -95,7 +95,7 @@ MapDef ParseMap(const Field& map, const std::string& base_dir, const LoadOptions
   } else if (def.type == "ros") {
     map.ExpectKeys({"type", "file", "unknown_is_occupied"});
   } else {
-    type.Fail("unknown map type '" + def.type + "' (expected one of: movingai, ros)");
+    type.Fail("unknown map type '" + ClipValue(def.type) + "' (expected one of: movingai, ros)");
   }
   const Field file = map.Required("file");
   def.file = file.String();

@@ -21,8 +21,11 @@ inline constexpr double kMaxHeadingDeg = 360.0;            ///< |heading| and |r
 inline constexpr double kMaxTime = 1e6;                    ///< s: times, durations, time limits
 inline constexpr double kMaxSensorRange = 1e4;             ///< m
 inline constexpr double kMaxNoise = 10.0;                  ///< m: range noise standard deviation
-inline constexpr double kMaxStep = 10.0;                   ///< s: the simulation step dt
+inline constexpr double kMaxStep = 0.25;  ///< s: the simulation step dt (a control period, >= 4 Hz)
 inline constexpr double kMaxCellSize = 100.0;              ///< m: a map cell
+/// Rakes of one chain: per-step work grows with rakes x nearby obstacles, so a long
+/// snake is allowed, a 1000-rake, 65 m chain that made 50 steps take 7 minutes is not.
+inline constexpr int kMaxRakes = 200;
 inline constexpr double kMaxGoalTolerance = 100.0;         ///< m
 inline constexpr double kMaxLambda = 1e3;                  ///< the rake's lambda ratio (>= 1)
 inline constexpr std::int64_t kMaxSteps = 10'000'000'000;  ///< sim.max_steps

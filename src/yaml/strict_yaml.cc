@@ -141,7 +141,8 @@ std::string Field::KindName() const {
 }
 
 Field Field::Child(const YAML::Node& key, const YAML::Node& value) const {
-  const std::string name = key.Scalar();
+  // A key is part of every later message's field path: cut like any echoed value.
+  const std::string name = ClipValue(key.Scalar());
   return Field(value, path_.empty() ? name : path_ + "." + name, file_, LineOf(key, line()));
 }
 

@@ -694,6 +694,43 @@ TEST(PlayerHtmlTest, ObstacleIdsVelocitiesAndCollisionsUseTheSimulatorsIds) {
   EXPECT_NE(data["colors"]["start"], data["colors"]["goal"]);
 }
 
+// End to end: the obstacle a simulated run's reason names ("moving obstacle N") is the one
+// the player and the snapshots label N.
+TEST(PlayerHtmlTest, TheObstacleTheReasonNamesCarriesThatIdInThePictures) {
+  ScenarioDef scenario = MakeScenario();
+  scenario.planner.params.clear();
+  scenario.maps.clear();
+  scenario.obstacles = {ObstacleDef{"circle", Circle{{-3.0, 5.0}, 0.2}},
+                        ObstacleDef{"circle", Circle{{3.0, 5.0}, 0.2}}};
+  // A wall 6 m wide coming down at 2 m/s: no way round it.
+  MovingObstacleDef wall;
+  wall.type = "rectangle";
+  wall.local_shape = MakeRectangle(Pose2{{0.0, 0.0}, 0.0}, 6.0, 0.3);
+  wall.motion_type = "constant";
+  wall.motion = std::make_shared<LinearMotion>(Vec2{0.0, 3.0}, Vec2{0.0, -2.0});
+  scenario.moving = {wall};
+  scenario.sim.max_steps = 200;
+  const World world = BuildWorld(scenario);
+  const Trace trace = RunScenario(scenario, world);
+  const Metrics metrics = ComputeMetrics(scenario, trace);
+  const std::smatch named = [&] {
+    std::smatch match;
+    std::regex_search(trace.reason, match, std::regex("moving obstacle (-?[0-9]+)"));
+    return match;
+  }();
+  ASSERT_EQ(named.size(), 2u) << trace.reason;
+  const int id = std::stoi(named[1]);
+  EXPECT_EQ(id, 2);  // after the two static circles
+  const json data = json::parse(EmbeddedJson(PlayerHtml(scenario, world, trace, metrics)));
+  ASSERT_FALSE(data["collisions"].empty());
+  EXPECT_EQ(data["collisions"][0]["id"], id);
+  EXPECT_EQ(data["frames"][1]["mo"][0]["id"], id);
+  EXPECT_EQ(data["static"][0]["id"], 0);
+  EXPECT_EQ(data["static"][1]["id"], 1);
+  const std::string svg = SnapshotsSvg(scenario, world, trace, 4);
+  EXPECT_GE(Count(svg, "class=\"moving\" data-id=\"" + std::to_string(id) + "\""), 1);
+}
+
 TEST(PlayerHtmlTest, ZoomFollowInsetLegendAndTestHooks) {
   const ScenarioDef scenario = MakeScenario();
   const std::string html = PlayerHtml(scenario, MakeWorld(), MakeTrace(scenario, 4), MakeMetrics());
@@ -706,7 +743,7 @@ TEST(PlayerHtmlTest, ZoomFollowInsetLegendAndTestHooks) {
   // The legend lists the d_min line and the virtual circles, each with its layer toggle.
   const std::string legend = html.substr(html.find("id=\"legend\""));
   for (const char* entry :
-       {"</svg>d_min line to goal<", "</svg>virtual circles<", "</svg>velocity 1 s, trail 3 s<",
+       {"</svg>d_min line to goal<", "</svg>virtual circles<", "</svg>velocity, trail<",
         "</svg>obstacle ids<", "</svg>start<", "</svg>goal<", "</svg>collision<"}) {
     EXPECT_NE(legend.find(entry), std::string::npos) << entry;
   }

@@ -148,7 +148,7 @@ std::string Legend() {
   const Item items[] = {
       {"", "box", P::kStaticFill, P::kStaticStroke, "static obstacle"},
       {"", "box", P::kMovingFill, P::kMovingStroke, "moving obstacle"},
-      {"trails", "arrow", P::kVelocity, "", "velocity 1 s, trail 3 s"},
+      {"trails", "arrow", P::kVelocity, "", "velocity, trail"},
       {"ids", "id", "#000", "", "obstacle ids"},
       {"", "disc", P::kStart, P::kStartStroke, "start"},
       {"", "disc", P::kStartGoal, P::kGoalStroke, "goal"},
@@ -173,7 +173,11 @@ std::string Legend() {
         !item.layer.empty() && std::find(seen.begin(), seen.end(), item.layer) == seen.end();
     if (first) {
       seen.push_back(item.layer);
-      out += "<label><input type=\"checkbox\" id=\"show-" + std::string(item.layer) +
+      // The arrow and the trail say what they measure on hover.
+      const std::string title = item.layer == "trails"
+                                    ? " title=\"arrow: where it is 1 s later; trail: the last 3 s\""
+                                    : "";
+      out += "<label" + title + "><input type=\"checkbox\" id=\"show-" + std::string(item.layer) +
              "\" checked>" + symbol + "</label>";
     } else if (!item.layer.empty()) {
       out += "<label for=\"show-" + std::string(item.layer) + "\"><span class=\"nobox\"></span>" +

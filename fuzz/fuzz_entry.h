@@ -153,15 +153,14 @@ inline void RosMapInput(std::string_view bytes) {
   static_cast<void>(grid.Bounds());
 }
 
-/// pgm: a fixed valid map .yaml whose image is the bytes.
+/// pgm: the bytes as the PGM image of a fixed valid map.yaml (RosMapFromPgm: what LoadRosMap
+/// does after reading the image; the YAML is parsed once, not per input).
 inline void PgmInput(std::string_view bytes) {
-  const ScratchDir& scratch = Scratch();
-  static const std::string yaml =
-      scratch.Write("pgm_input.yaml",
-                    "image: input.pgm\nresolution: 0.05\norigin: [-1.0, -1.0, 0.0]\nnegate: 0\n"
-                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
-  scratch.Write("input.pgm", bytes);
-  const OccupancyGrid grid = LoadRosMap(yaml, bytes.size() % 2 == 1);
+  static const RosMapYaml map = ParseRosMapYaml(
+      "image: input.pgm\nresolution: 0.05\norigin: [-1.0, -1.0, 0.0]\nnegate: 0\n"
+      "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
+      "pgm_input.yaml");
+  const OccupancyGrid grid = RosMapFromPgm(map, bytes, "input.pgm", bytes.size() % 2 == 1);
   static_cast<void>(grid.Bounds());
 }
 

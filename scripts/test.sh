@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds (through scripts/setup.sh) and runs every test: ctest, and in the Release build also
-# the quick benchmark, the Python tests (pytest) and the player screenshot check.
+# the quick benchmark, the Python tests (pytest), the installed package and the player
+# screenshot check.
 #
 #   bash scripts/test.sh             Release build in build/
 #   bash scripts/test.sh --sanitize  ASan + UBSan build in build-asan/
@@ -10,7 +11,7 @@ sanitize=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
-    -h | --help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "test.sh: unknown argument: $arg" >&2; exit 1 ;;
   esac
 done
@@ -49,6 +50,10 @@ if ((!sanitize)); then
 
   # The Python bindings, with Debian's interpreter (the one pybind11-dev and numpy are for).
   CENTIBUG_BUILD_DIR="$PWD/$build_dir" /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests
+
+  # The library as a consumer sees it: installed into a temporary prefix, used by
+  # examples/cmake-consumer through find_package, same trace hash as the CLI.
+  bash scripts/check-install.sh
 
   # The player as a person sees it: headless Chromium at two virtual times, no JS error.
   bash scripts/screenshot-player.sh --cli "$build_dir/centibug" --out "$build_dir/screenshots"

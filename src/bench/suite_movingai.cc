@@ -107,19 +107,11 @@ void ParseMovingAiEntry(const Field& entry, const LoadOptions& options, Suite* s
     }
     const OccupancyGrid grid = LoadMovingAiMap(map_path, cell_size, Vec2{0.0, 0.0});
     // The one .scen reader (version, field types, finite lengths, cells inside the stated
-    // size); here every row must also be for this map, by name and by size.
-    const std::string map_name = fs::path(map_path).filename().string();
+    // size), and every row for this map by name and by size (as `centibug optimal` checks).
+    const std::vector<MovingAiScenRow> rows = LoadMovingAiScen(scen_path);
+    CheckScenRowsMatchMap(rows, scen_path, map_path, grid);
     std::vector<MovingAiScenRow> eligible;
-    for (const MovingAiScenRow& row : LoadMovingAiScen(scen_path)) {
-      if (fs::path(row.map).filename().string() != map_name) {
-        throw InputError(scen_path, row.line, "map",
-                         "row is for map '" + row.map + "', not '" + map_name + "'");
-      }
-      if (row.map_width != grid.width() || row.map_height != grid.height()) {
-        throw InputError(scen_path, row.line, "width",
-                         fmt::format("row is for a {} x {} map, {} is {} x {}", row.map_width,
-                                     row.map_height, map_name, grid.width(), grid.height()));
-      }
+    for (const MovingAiScenRow& row : rows) {
       if (!max_bucket || row.bucket <= *max_bucket) eligible.push_back(row);
     }
     if (eligible.empty()) {

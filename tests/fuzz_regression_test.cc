@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -106,7 +107,9 @@ std::string ReplayIsolated(fuzz::InputFunction run, const std::string& bytes) {
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
       close(fds[0]);
-      return "hang: still running after " + std::to_string(TimeoutSeconds()) + " s (killed)";
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%g", TimeoutSeconds());
+      return std::string("hang: still running after ") + limit + " s (killed)";
     }
   }
   while (open) {

@@ -598,10 +598,17 @@ std::optional<int> World::SweptHit(const Polygon& from, const Polygon& to, doubl
       if (b) return ShapeOverlapsPolygon(m.local_shape, *b);
       return false;
     };
+    const double piece_travel = travel / pieces;
     for (int k = 0; k < pieces; ++k) {
       const double sa = static_cast<double>(k) / pieces;
       if (sa >= hit_fraction) break;  // cannot beat the earliest contact found so far
       const double sb = static_cast<double>(k + 1) / pieces;
+      // The same reach bound per piece: an obstacle racing along a long chain is near few
+      // rakes at any moment, and the exact test below is many times dearer than this one.
+      if (std::isfinite(piece_travel) &&
+          FarApart(m.local_shape, *m.motion, swept_box, time_at(sa), time_at(sb), piece_travel)) {
+        continue;
+      }
       if (!hits_over(sa, sb)) continue;
       record(m.id, FirstContact(sa, sb, [&](double s) { return hits_over(sa, s); }));
       break;

@@ -125,6 +125,12 @@ std::vector<int>& Scratch() {
   return scratch;
 }
 
+// Runs of sub-intervals still to look at in SweptHit (reused, as Scratch).
+std::vector<std::pair<int, int>>& PieceRuns() {
+  thread_local std::vector<std::pair<int, int>> runs;
+  return runs;
+}
+
 // A candidate must beat the best hit by more than rounding to matter; cells entered beyond
 // best + this cannot hold a nearer hit.
 constexpr double kRaySlack = 1e-6;
@@ -598,15 +604,28 @@ std::optional<int> World::SweptHit(const Polygon& from, const Polygon& to, doubl
       if (b) return ShapeOverlapsPolygon(m.local_shape, *b);
       return false;
     };
-    const double piece_travel = travel / pieces;
-    for (int k = 0; k < pieces; ++k) {
-      const double sa = static_cast<double>(k) / pieces;
+    // Pieces in time order, skipping runs of them at once: over pieces [lo, hi) the obstacle
+    // stays within its reach bound of where it is at lo, so if that bound misses the rake's
+    // swept box no piece of the run can hit (each piece's own bound lies inside). An
+    // obstacle racing along a long chain is near few rakes at any moment, and the exact
+    // relative hull test is many times dearer than the bound.
+    std::vector<std::pair<int, int>>& runs = PieceRuns();
+    runs.assign(1, {0, pieces});
+    while (!runs.empty()) {
+      const auto [lo, hi] = runs.back();
+      runs.pop_back();
+      const double sa = static_cast<double>(lo) / pieces;
       if (sa >= hit_fraction) break;  // cannot beat the earliest contact found so far
-      const double sb = static_cast<double>(k + 1) / pieces;
-      // The same reach bound per piece: an obstacle racing along a long chain is near few
-      // rakes at any moment, and the exact test below is many times dearer than this one.
-      if (std::isfinite(piece_travel) &&
-          FarApart(m.local_shape, *m.motion, swept_box, time_at(sa), time_at(sb), piece_travel)) {
+      const double sb = static_cast<double>(hi) / pieces;
+      const double run_travel = travel * static_cast<double>(hi - lo) / pieces;
+      if (std::isfinite(run_travel) &&
+          FarApart(m.local_shape, *m.motion, swept_box, time_at(sa), time_at(sb), run_travel)) {
+        continue;
+      }
+      if (hi - lo > 1) {
+        const int mid = lo + (hi - lo) / 2;
+        runs.push_back({mid, hi});  // the later half after the earlier one
+        runs.push_back({lo, mid});
         continue;
       }
       if (!hits_over(sa, sb)) continue;

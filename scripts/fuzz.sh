@@ -125,7 +125,8 @@ for target in "${targets[@]}"; do
   "$binary" "${flags[@]}" "$corpus" "fuzz/corpus/$target" >"$log" 2>&1 || status=$?
   elapsed=$((SECONDS - start))
   after=$(find "$artifacts" -type f | sort)
-  new=$(comm -13 <(echo "$before") <(echo "$after") | sed '/^$/d')
+  # slow-unit-* (libFuzzer keeps the slowest input it saw; it stayed within -timeout) is not a finding.
+  new=$(comm -13 <(echo "$before") <(echo "$after") | sed '/^$/d' | grep -v '/slow-unit-' || true)
   new_count=$(echo -n "$new" | grep -c . || true)
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)

@@ -103,7 +103,7 @@ PlannerParams ResolveParams(const PlannerInfo& info, const PlannerParams& given)
   for (const ParamSpec& spec : info.params) resolved[spec.name] = spec.default_value;
   for (const auto& [name, value] : given) {
     const auto spec = std::find_if(info.params.begin(), info.params.end(),
-                                   [&](const ParamSpec& s) { return s.name == name; });
+                                   [&n = name](const ParamSpec& s) { return s.name == n; });
     if (spec == info.params.end()) {
       std::ostringstream known;
       for (const ParamSpec& s : info.params) known << (known.tellp() > 0 ? ", " : "") << s.name;

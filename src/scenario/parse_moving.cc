@@ -16,11 +16,7 @@ namespace centibug::scenario_internal {
 namespace {
 
 // A velocity [vx, vy], each component within +-kMaxSpeed.
-Vec2 Velocity(const Field& field) {
-  const Vec2 v = field.Point();
-  for (const Field& item : field.Items()) item.Number(Symmetric(kMaxSpeed));
-  return v;
-}
+Vec2 Velocity(const Field& field) { return field.Point(Symmetric(kMaxSpeed)); }
 
 std::string PointText(Vec2 p) { return "[" + FormatNumber(p.x) + ", " + FormatNumber(p.y) + "]"; }
 

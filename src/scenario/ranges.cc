@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <optional>
-#include <vector>
 
 namespace centibug::scenario_internal {
 
@@ -15,13 +14,7 @@ Limits PositiveUpTo(double max) { return Limits{0.0, false, max, true}; }
 Limits NonNegativeUpTo(double max) { return Limits{0.0, true, max, true}; }
 Limits Symmetric(double max) { return Limits{-max, true, max, true}; }
 
-Vec2 Position(const Field& field) {
-  const Vec2 p = field.Point();
-  const std::vector<Field> items = field.Items();
-  items[0].Number(CoordinateRange());
-  items[1].Number(CoordinateRange());
-  return p;
-}
+Vec2 Position(const Field& field) { return field.Point(CoordinateRange()); }
 
 double HeadingRad(const Field& field) {
   const double degrees = field.Number(Symmetric(kMaxHeadingDeg));

@@ -276,13 +276,15 @@ bool Field::Bool() const {
   return first == 't' || first == 'T';
 }
 
-Vec2 Field::Point() const {
+Vec2 Field::Point() const { return Point(Limits{}); }
+
+Vec2 Field::Point(const Limits& each) const {
   if (!node_.IsSequence() || node_.size() != 2) {
     Fail("expected a list of 2 numbers [x, y], got " +
          (node_.IsSequence() ? "a list of " + std::to_string(node_.size()) : KindName()));
   }
   const std::vector<Field> items = Items();
-  return Vec2{items[0].Number(), items[1].Number()};
+  return Vec2{items[0].Number(each), items[1].Number(each)};
 }
 
 Field RootField(const YAML::Node& root, const std::string& file) {

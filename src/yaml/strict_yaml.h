@@ -64,6 +64,8 @@ class Field {
   bool Bool() const;
   /// A list of exactly two numbers [x, y].
   Vec2 Point() const;
+  /// The same with each coordinate checked against `each` (reported at its own item).
+  Vec2 Point(const Limits& each) const;
   /// Whether this scalar is the literal true/false.
   bool IsBoolLiteral() const;
 

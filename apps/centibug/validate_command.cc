@@ -9,10 +9,7 @@
 #include <vector>
 
 #include "centibug/errors.h"
-#include "centibug/planner.h"
 #include "centibug/scenario.h"
-#include "centibug/simulator.h"
-#include "centibug/world.h"
 #include "commands.h"
 
 namespace centibug::cli {
@@ -29,9 +26,7 @@ bool ValidateOne(const std::string& file, const LoadOptions& load_options) {
     const ScenarioDef scenario = LoadScenario(file, load_options);
     // Everything `run` does before its first step, so that a file that validates runs: the
     // world, the planner and the simulator are built (and thrown away).
-    const World world = BuildWorld(scenario);
-    const Simulator simulator(world, BuildProblem(scenario), scenario.sim,
-                              MakePlanner(scenario.planner.type, scenario.planner.params));
+    CheckRunnable(scenario);
     // Obstacles counts static and moving ones (crowd pedestrians included); maps are separate.
     fmt::print("ok: {} ({}, {} obstacles, {} maps, planner {})\n", file, scenario.name,
                scenario.obstacles.size() + scenario.moving.size(), scenario.maps.size(),

@@ -94,6 +94,11 @@ std::vector<Shape> DistinctStaticShapes(const ScenarioDef& scenario);
 World BuildWorld(const ScenarioDef& scenario);
 Problem BuildProblem(const ScenarioDef& scenario);
 
+/// Builds everything a run needs before its first step (world, planner, simulator) and
+/// throws what building throws: what `centibug validate` and Python's validate() check, so
+/// that a scenario that passes runs.
+void CheckRunnable(const ScenarioDef& scenario);
+
 /// Runs a scenario to completion with its planner.
 Trace RunScenario(const ScenarioDef& scenario, const World& world);
 

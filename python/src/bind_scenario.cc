@@ -117,10 +117,7 @@ void BindScenario(py::module_& m) {
   m.def(
       "validate",
       [](const ScenarioDef& scenario) {
-        // What `centibug validate` does after loading: build everything a run needs.
-        const World world = BuildWorld(scenario);
-        const Simulator simulator(world, BuildProblem(scenario), scenario.sim,
-                                  MakePlanner(scenario.planner.type, scenario.planner.params));
+        CheckRunnable(scenario);  // what `centibug validate` does after loading
       },
       py::arg("scenario"), "Builds the world, planner and simulator a run needs (or raises)");
 

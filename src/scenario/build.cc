@@ -66,6 +66,12 @@ Problem BuildProblem(const ScenarioDef& scenario) {
   return problem;
 }
 
+void CheckRunnable(const ScenarioDef& scenario) {
+  const World world = BuildWorld(scenario);
+  const Simulator simulator(world, BuildProblem(scenario), scenario.sim,
+                            MakePlanner(scenario.planner.type, scenario.planner.params));
+}
+
 Trace RunScenario(const ScenarioDef& scenario, const World& world) {
   Simulator simulator(world, BuildProblem(scenario), scenario.sim,
                       MakePlanner(scenario.planner.type, scenario.planner.params));

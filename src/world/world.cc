@@ -583,9 +583,6 @@ std::optional<int> World::SweptHit(const Polygon& from, const Polygon& to, doubl
       pieces = kMaxSubIntervals;
     }
     pieces = std::max(pieces, 1);
-    if (std::isfinite(travel) && FarApart(m.local_shape, *m.motion, swept_box, t0, t1, travel)) {
-      continue;
-    }
 
     const auto time_at = [&](double s) { return t0 + (t1 - t0) * s; };
     // Robot polygon at fraction s in the obstacle's frame at that time, or nullopt when the
@@ -617,9 +614,12 @@ std::optional<int> World::SweptHit(const Polygon& from, const Polygon& to, doubl
       const double sa = static_cast<double>(lo) / pieces;
       if (sa >= hit_fraction) break;  // cannot beat the earliest contact found so far
       const double sb = static_cast<double>(hi) / pieces;
-      const double run_travel = travel * static_cast<double>(hi - lo) / pieces;
+      // The first run is the whole step, with exactly the step's travel.
+      const double run_travel =
+          hi - lo == pieces ? travel : travel * static_cast<double>(hi - lo) / pieces;
       if (std::isfinite(run_travel) &&
-          FarApart(m.local_shape, *m.motion, swept_box, time_at(sa), time_at(sb), run_travel)) {
+          FarApart(m.local_shape, *m.motion, swept_box, time_at(sa),
+                   hi == pieces ? t1 : time_at(sb), run_travel)) {
         continue;
       }
       if (hi - lo > 1) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "test_temp_dir.h"
 #include "centibug/errors.h"
 #include "centibug/occupancy_grid.h"
 
@@ -19,9 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "centibug_maps_test";
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
+  const fs::path path = centibug_test::TestTempDir() / name;
   std::ofstream(path, std::ios::binary) << text;
   return path.string();
 }

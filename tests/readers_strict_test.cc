@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "test_temp_dir.h"
 #include "centibug/errors.h"
 #include "centibug/motion_models.h"
 #include "centibug/occupancy_grid.h"
@@ -25,11 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::string_literals;
 
-fs::path TempDir() {
-  const fs::path dir = fs::path(::testing::TempDir()) / "centibug_readers_strict_test";
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir() { return centibug_test::TestTempDir(); }
 
 std::string WriteTemp(const std::string& name, const std::string& bytes) {
   const fs::path path = TempDir() / name;

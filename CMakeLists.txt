@@ -99,13 +99,14 @@ target_link_libraries(centibug_motion PUBLIC centibug_world)
 centibug_module(centibug_sensor SOURCES sensor/beam_faults.cc sensor/range_sensor.cc)
 target_link_libraries(centibug_sensor PUBLIC centibug_world)
 centibug_module(centibug_robot SOURCES
-  robot/chain.cc robot/drive_on.cc robot/path.cc robot/rake.cc)
+  robot/chain.cc robot/drive_on.cc robot/path.cc robot/rake.cc
+  robot/rigid_hitch.cc)
 target_link_libraries(centibug_robot PUBLIC centibug_core)
 centibug_module(centibug_planners SOURCES
   planners/boundary_registry.cc planners/bug1.cc planners/bug2.cc planners/bug_base.cc
   planners/cpb.cc planners/csb.cc planners/distbug.cc planners/mcsb.cc planners/pointbug.cc
   planners/range_registry.cc planners/registry.cc planners/tangentbug.cc planners/visbug21.cc
-  planners/common/boundary_follow.cc planners/common/corridor.cc
+  planners/common/body_guard.cc planners/common/boundary_follow.cc planners/common/corridor.cc
   planners/common/decision_engine.cc planners/common/decision_moves.cc
   planners/common/enclosure.cc
   planners/common/obstacle_tracker.cc

@@ -116,7 +116,7 @@ class Patrol {
         if (command.amount > 0.0) chain_.Forward(std::min(command.amount, max_move));
         break;
       case CommandType::kReverse:
-        if (command.amount > 0.0) chain_.Reverse(std::min(command.amount, max_move));
+        if (command.amount > 0.0) chain_.Reverse(std::min(command.amount, max_move), max_turn);
         break;
       case CommandType::kPan:
         chain_.Pan(std::clamp(command.amount - chain_.pan(), -max_turn, max_turn),

@@ -78,6 +78,18 @@ std::vector<Case> Cases() {
   for (const char* planner : {"bug2", "distbug", "visbug21", "tangentbug"}) {
     cases.push_back({planner, "movingai_random", Outcome::kReached});
   }
+  // With a physical body (issue 10: rigid hitches, self-collision) these runs curl the chain
+  // until the head would meet its own rakes; the body guard stops them (outcome stuck) before
+  // the simulator would judge a self-collision. Their boundary following plans for the head.
+  const std::pair<const char*, const char*> curled[] = {{"tangentbug", "u_trap"},
+                                                        {"tangentbug", "enclosed_goal"},
+                                                        {"distbug", "movingai_random"},
+                                                        {"tangentbug", "movingai_random"}};
+  for (Case& c : cases) {
+    for (const auto& [planner, scene] : curled) {
+      if (c.planner == planner && c.scene == scene) c.outcome = Outcome::kStuck;
+    }
+  }
   return cases;
 }
 
@@ -92,6 +104,9 @@ TEST_P(BoundaryBugs, OutcomeWithoutCollisions) {
   EXPECT_LT(run.metrics.max_off_tracking_m, 1e-9);
   if (c.outcome == Outcome::kUnreachable) {
     EXPECT_FALSE(run.trace.reason.empty());
+  }
+  if (c.outcome == Outcome::kStuck) {
+    EXPECT_NE(run.trace.reason.find("body guard"), std::string::npos) << run.trace.reason;
   }
 }
 

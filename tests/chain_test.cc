@@ -1,4 +1,5 @@
-// Chain kinematics: follow-the-leader exactness, joint limits, reversing, dimensions.
+// Chain kinematics: follow-the-leader exactness with rigid hitches, joint limits, reversing
+// within the turn rate, dimensions.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,6 +35,11 @@ Projection Project(const std::vector<Vec2>& line, Vec2 p) {
   return best;
 }
 
+// How far a joint may pass its limit by rounding [rad]. A rigid hitch next to a corner of
+// about 90 degrees is a singular place (the follower's place moves with the square root of
+// its predecessor's), so rounding errors of 1e-16 m there move joints by about 1e-8 rad.
+constexpr double kJointTolerance = 1e-6;
+
 ChainDef SixRakes() {
   ChainDef def;
   def.rakes = 6;
@@ -60,6 +66,9 @@ void DriveForward(Chain& chain, Recorder& recorder, double distance, double step
   }
 }
 
+// Every centre on the recorded head path, behind its predecessor, at a straight distance of
+// one hitch spacing (a rigid hitch), and no nearer point of the path between them at that
+// distance (the first one walking back).
 void ExpectOnPathAndSpaced(const Chain& chain, const Recorder& recorder) {
   const double h = chain.def().hitch_spacing;
   double previous_arc = 0.0;
@@ -67,10 +76,32 @@ void ExpectOnPathAndSpaced(const Chain& chain, const Recorder& recorder) {
     const Projection p = Project(recorder.head_path, chain.RakePose(i).position);
     EXPECT_LT(p.distance, 1e-9) << "rake " << i;
     if (i > 0) {
-      EXPECT_NEAR(previous_arc - p.arc, h, 1e-9) << "rake " << i;
+      const Vec2 ahead = chain.RakePose(i - 1).position;
+      EXPECT_NEAR(Distance(ahead, chain.RakePose(i).position), h, 1e-9) << "rake " << i;
+      EXPECT_GE(previous_arc - p.arc, h - 1e-9) << "rake " << i;  // chord <= arc
     }
     previous_arc = p.arc;
   }
+}
+
+// Backs up by `distance` as the simulator does (turns of at most 0.05 rad where the head
+// must face along its path again); returns the distance made, and the turning it took.
+struct Backed {
+  double moved = 0.0;
+  double turned = 0.0;
+  int steps = 0;
+};
+Backed BackUp(Chain& chain, double distance, double step = 0.01) {
+  Backed backed;
+  for (int k = 0; k < 100000 && backed.moved < distance - 1e-15; ++k) {
+    const ReverseMotion motion = chain.Reverse(std::min(step, distance - backed.moved), 0.05);
+    if (motion.moved == 0.0 && motion.turned == 0.0) break;
+    EXPECT_LE(std::abs(motion.turned), 0.05);
+    backed.moved += motion.moved;
+    backed.turned += std::abs(motion.turned);
+    ++backed.steps;
+  }
+  return backed;
 }
 
 TEST(RakeTest, Dimensions) {
@@ -180,20 +211,19 @@ TEST(ChainTest, FollowerJointsLimitTurnsAfterACorner) {
   // but any further turn that way would, driving on, bend the joint between the chord
   // straddling both corners and the chord behind the first one past the limit.
   EXPECT_LT(chain.JointAngle(0), omega - 0.2);
-  EXPECT_NEAR(chain.AllowedTurn(+1), 0.0, 1e-9);
-  EXPECT_EQ(chain.Turn(0.1), 0.0);
-  // Turning back, the head's joint is the limit: the short stretch averages out.
-  EXPECT_NEAR(chain.AllowedTurn(-1), omega + chain.JointAngle(0), 1e-9);
+  EXPECT_NEAR(chain.AllowedTurn(+1), 0.0, kJointTolerance);
+  EXPECT_NEAR(chain.Turn(0.1), 0.0, kJointTolerance);
+  // Turning back, the head's joint is the limit.
+  EXPECT_NEAR(chain.AllowedTurn(-1), omega + chain.JointAngle(0), kJointTolerance);
   EXPECT_GT(chain.AllowedTurn(-1), omega + 0.5);
-  // Once the corner is one spacing behind the head, no chord can straddle both corners.
+  // While rake 1 is still before the corner, no turn that way fits.
   chain.Forward(h - 0.016 - 1e-4);
-  EXPECT_NEAR(chain.AllowedTurn(+1), 0.0, 1e-9);
-  chain.Forward(2e-4);
-  EXPECT_NEAR(chain.AllowedTurn(+1), omega, 1e-9);
+  EXPECT_NEAR(chain.AllowedTurn(+1), 0.0, kJointTolerance);
+  // Once the head and the next two rakes are on the new leg, the head's room decides.
+  chain.Forward(h + 2e-4);
+  EXPECT_NEAR(chain.AllowedTurn(+1), omega, 1e-12);
 }
 
-// Turn to the limit, creep 0.016 m, turn to the limit again, 200 times, with the turn
-// direction following `pattern`; every joint is checked after each turn and every 0.01 m.
 double HardZigZag(const ChainDef& def, int (*pattern)(int)) {
   Chain chain(def, {{0.0, 0.0}, 0.4});
   double worst = 0.0;
@@ -212,14 +242,14 @@ TEST(ChainTest, HardZigZagKeepsEveryJointWithinTheLimit) {
       [](int k) { return k % 2 == 0 ? 1 : -1; },         // alternating
       [](int k) { return (k / 5) % 2 == 0 ? 1 : -1; },   // blocks of five
       [](int k) { return (k / 3) % 3 == 0 ? -1 : 1; }};  // uneven blocks
-  for (const double omega : {kPi / 2.0, kPi / 4.0, DegToRad(150.0)}) {
+  for (const double omega : {kPi / 2.0, kPi / 4.0, DegToRad(80.0)}) {
     for (const int rakes : {2, 3, 6, 12}) {
       ChainDef def = SixRakes();
       def.rakes = rakes;
       def.max_joint_angle = omega;
       for (std::size_t p = 0; p < std::size(patterns); ++p) {
         const double worst = HardZigZag(def, patterns[p]);
-        EXPECT_LE(worst, omega + 1e-9) << "omega " << omega << " rakes " << rakes << " p " << p;
+        EXPECT_LE(worst, omega + kJointTolerance) << "omega " << omega << " rakes " << rakes << " p " << p;
         // The test did bend the chain hard.
         EXPECT_GT(worst, 0.99 * omega) << "omega " << omega << " rakes " << rakes << " p " << p;
       }
@@ -232,7 +262,7 @@ TEST(ChainTest, RandomTurnsDrivesAndReversesKeepEveryJointWithinTheLimit) {
   Rng rng(7);
   for (int run = 0; run < 20; ++run) {
     def.rakes = 2 + static_cast<int>(rng.Uniform(0.0, 9.0));
-    def.max_joint_angle = rng.Uniform(0.2, 2.8);
+    def.max_joint_angle = rng.Uniform(0.2, kPi / 2.0);  // the range a rigid hitch can pull
     Chain chain(def, {{0.0, 0.0}, rng.Uniform(-kPi, kPi)});
     double worst = 0.0;
     for (int k = 0; k < 150; ++k) {
@@ -243,12 +273,12 @@ TEST(ChainTest, RandomTurnsDrivesAndReversesKeepEveryJointWithinTheLimit) {
       } else if (action < 0.9) {
         worst = std::max(worst, DriveCheckingJoints(chain, rng.Uniform(0.0, 0.08), 0.002));
       } else {
-        chain.Reverse(rng.Uniform(0.0, 0.1));
+        BackUp(chain, rng.Uniform(0.0, 0.1));
         worst = std::max(worst, MaxJoint(chain));
       }
     }
     worst = std::max(worst, DriveCheckingJoints(chain, ChainLength(def) + 0.1, 0.002));
-    EXPECT_LE(worst, def.max_joint_angle + 1e-9) << "run " << run;
+    EXPECT_LE(worst, def.max_joint_angle + kJointTolerance) << "run " << run;
   }
 }
 
@@ -287,7 +317,7 @@ TEST(ChainTest, AllowedTurnIsTheLargestThatFits) {
       // configuration the new heading can bring (the joints further back repeat them).
       Chain just_fits = free;
       just_fits.Turn(sign * allowed);
-      EXPECT_LE(MaxJointDrivingOn(just_fits, 1.1 * h, 1e-4), omega + 1e-9)
+      EXPECT_LE(MaxJointDrivingOn(just_fits, 2.1 * h, 1e-4), omega + kJointTolerance)
           << "step " << k << " sign " << sign;
       const double more = allowed + 0.05;
       if (more > 2.0 * omega) continue;
@@ -319,7 +349,7 @@ TEST(ChainTest, PartialTurnsBetweenShortDrivesKeepEveryJointWithinTheLimit) {
     EXPECT_EQ(chain.JointAngle(0), chain.JointAngle(1));
     worst = std::max(worst, DriveCheckingJoints(chain, 0.016, 0.004));
   }
-  EXPECT_LE(worst, omega + 1e-9);
+  EXPECT_LE(worst, omega + kJointTolerance);
   EXPECT_GT(worst, 1.0);  // the test did bend the joints hard
 }
 
@@ -333,7 +363,12 @@ TEST(ChainTest, ReverseRetracesExactly) {
   for (int k = 0; k < 10; ++k) chain.Forward(0.01);
   chain.Turn(-0.3);
   chain.Forward(0.05);
-  EXPECT_NEAR(chain.Reverse(0.15), 0.15, 1e-15);
+  // Back along the last 0.05 m, turn back by 0.3 rad at that corner (6 steps of at most
+  // 0.05 rad), then on along the straight 0.1 m.
+  const Backed backed = BackUp(chain, 0.15);
+  EXPECT_NEAR(backed.moved, 0.15, 1e-15);
+  EXPECT_NEAR(backed.turned, 0.3, 1e-12);
+  EXPECT_EQ(backed.steps, 5 + 6 + 10);
   EXPECT_NEAR(chain.s(), s_before, 1e-12);
   const std::vector<Pose2> after = chain.RakePoses();
   for (int i = 0; i < chain.size(); ++i) {
@@ -344,9 +379,13 @@ TEST(ChainTest, ReverseRetracesExactly) {
   // Cannot back beyond the start of the path: the tail stops at the initial tail position.
   const double reversible = chain.ReversibleDistance();
   EXPECT_NEAR(reversible, 0.5, 1e-12);
-  EXPECT_NEAR(chain.Reverse(10.0), reversible, 1e-12);
+  const Backed all = BackUp(chain, 10.0, 0.2);
+  EXPECT_NEAR(all.moved, reversible, 1e-12);
+  EXPECT_NEAR(all.turned, 0.8, 1e-12);
   EXPECT_NEAR(chain.ReversibleDistance(), 0.0, 1e-12);
-  EXPECT_EQ(chain.Reverse(1.0), 0.0);
+  const ReverseMotion none = chain.Reverse(1.0, 0.05);
+  EXPECT_EQ(none.moved, 0.0);
+  EXPECT_EQ(none.turned, 0.0);
   EXPECT_NEAR(chain.Head().position.x, 0.0, 1e-12);
   EXPECT_NEAR(chain.Head().position.y, 0.0, 1e-12);
   EXPECT_NEAR(chain.RakePose(5).position.x, -0.325, 1e-12);
@@ -357,6 +396,40 @@ TEST(ChainTest, ReverseRetracesExactly) {
   EXPECT_NEAR(chain.path().Length(), ChainLength(chain.def()) + 0.2, 1e-12);
   EXPECT_NEAR(chain.Head().position.x, 0.2 * std::cos(-0.6), 1e-12);
   EXPECT_NEAR(chain.Head().position.y, 0.2 * std::sin(-0.6), 1e-12);
+}
+
+TEST(ChainTest, ReverseNeverSnapsTheHead) {
+  // A turn in place after driving leaves the head off its path: backing first turns it
+  // back within the turn rate, and no step turns it by more.
+  Chain chain(SixRakes(), {{0.0, 0.0}, 0.0});
+  chain.Forward(0.3);
+  chain.Turn(1.4);
+  const double heading_before = chain.Head().heading;
+  const ReverseMotion first = chain.Reverse(0.01, 0.05);
+  EXPECT_EQ(first.moved, 0.0);
+  EXPECT_NEAR(first.turned, -0.05, 1e-15);
+  EXPECT_NEAR(chain.Head().heading, heading_before - 0.05, 1e-15);
+  const Backed rest = BackUp(chain, 0.1);
+  EXPECT_NEAR(rest.turned, 1.35, 1e-12);
+  EXPECT_NEAR(rest.moved, 0.1, 1e-15);
+  EXPECT_NEAR(chain.Head().heading, 0.0, 1e-12);
+}
+
+TEST(ChainTest, RigidHitchAcrossACorner) {
+  // Head 0.03 m past a 90-degree corner: rake 1 sits on the first leg where the chord is h,
+  // sqrt(h^2 - 0.03^2) before the corner (its arc offset exceeds h).
+  ChainDef def = SixRakes();
+  Chain chain(def, {{0.0, 0.0}, 0.0});
+  chain.Turn(kPi / 2.0);
+  chain.Forward(0.03);
+  const double h = def.hitch_spacing;
+  const Pose2 rake1 = chain.RakePose(1);
+  EXPECT_NEAR(rake1.position.x, -std::sqrt(h * h - 0.03 * 0.03), 1e-12);
+  EXPECT_NEAR(rake1.position.y, 0.0, 1e-12);
+  EXPECT_NEAR(Distance(chain.Head().position, rake1.position), h, 1e-12);
+  for (int i = 1; i < chain.size(); ++i) {
+    EXPECT_NEAR(Distance(chain.RakePose(i - 1).position, chain.RakePose(i).position), h, 1e-12);
+  }
 }
 
 TEST(ChainTest, SingleRakeTurnsFreely) {
@@ -371,7 +444,7 @@ TEST(ChainTest, SingleRakeTurnsFreely) {
   chain.Forward(0.5);
   EXPECT_NEAR(chain.Head().position.x, 0.5 * std::cos(2.5), 1e-12);
   EXPECT_NEAR(chain.ReversibleDistance(), 0.5, 1e-12);
-  EXPECT_EQ(chain.Reverse(0.0), 0.0);
+  EXPECT_EQ(chain.Reverse(0.0, 0.05).moved, 0.0);
   EXPECT_NEAR(chain.Head().heading, 2.5, 1e-12);
 }
 

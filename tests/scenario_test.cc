@@ -587,7 +587,15 @@ TEST(ParseErrors, TypesAndRangesAreStrict) {
       {task + "robot:\n  rakes: 201\n", 3, "robot.rakes", "must be in [1, 200]"},
       {task + "robot:\n  rake: {lambda: 0.9}\n", 3, "robot.rake.lambda", "must be in [1, 1000], got 0.9"},
       {task + "robot:\n  max_joint_angle_deg: 0\n", 3, "robot.max_joint_angle_deg",
-       "must be in (0, 180]"},
+       "must be in (0, 90]"},
+      // Beyond 90 degrees a rigid hitch pushes its follower back (docs/robot.md).
+      {task + "robot:\n  max_joint_angle_deg: 120\n", 3, "robot.max_joint_angle_deg",
+       "must be in (0, 90]"},
+      {task + "robot:\n  hitch_spacing: 0.05\n", 3, "robot.hitch_spacing",
+       "hitch_spacing must be > the rake's front + rear"},
+      // Longer bodies at the default hitch: rakes one apart would meet at 90 degrees.
+      {task + "robot:\n  rake: {front: 0.03, rear: 0.03}\n  hitch_spacing: 0.07\n", 4,
+       "robot.hitch_spacing", "is more than this chain's rakes allow: beyond"},
       {task + "robot:\n", 2, "robot", "expected a mapping (key: value), got nothing"},
       {task + "sensor:\n  fov_deg: 400\n", 3, "sensor.fov_deg", "must be in (0, 360]"},
       {task + "sensor:\n  range_min: 3\n  range_max: 2\n", 3, "sensor.range_min",

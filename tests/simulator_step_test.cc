@@ -82,6 +82,43 @@ TEST(SimulatorStep, DecisionsFromOutsideDriveTheChain) {
   EXPECT_EQ(simulator.trace().reason, "user stopped");
 }
 
+// A chain told from outside to keep turning left and driving curls into a ring: the simulator
+// judges the head meeting its own rake as a self-collision (issue 10), with the rakes named.
+TEST(SimulatorStep, ACurlingChainCollidesWithItself) {
+  ScenarioDef scenario = LoadScenario(kScenarios + "open_field.yaml");
+  scenario.robot.rakes = 10;
+  const World world = BuildWorld(scenario);
+  Simulator simulator = MakeSimulator(scenario, world);
+  simulator.Reset();
+  int steps = 0;
+  while (!simulator.Done() && steps < 20000) {
+    const Observation& seen = simulator.observation();
+    Decision decision;
+    // Turn as far as the joints allow, then a short drive: a tight spiral.
+    decision.command = seen.allowed_turn_ccw > 1e-3 && steps % 4 != 3
+                           ? MotionCommand{CommandType::kTurn, seen.allowed_turn_ccw}
+                           : MotionCommand{CommandType::kForward, 0.01};
+    simulator.Step(decision);
+    ++steps;
+  }
+  const Trace& trace = simulator.trace();
+  ASSERT_EQ(trace.outcome, Outcome::kCollision) << trace.reason;
+  ASSERT_FALSE(trace.collisions.empty());
+  const CollisionEvent& hit = trace.collisions.back();
+  EXPECT_TRUE(hit.self);
+  EXPECT_EQ(hit.obstacle_id, -1);
+  EXPECT_GE(hit.other_rake - hit.rake, 2);  // neighbours are kept apart by their hitch
+  EXPECT_NE(trace.reason.find("of its own chain (self-collision)"), std::string::npos)
+      << trace.reason;
+  // Before the last step the bodies were apart: the event is the contact's start.
+  const std::vector<Pose2>& before = trace.frames[trace.frames.size() - 2].rakes;
+  const auto body = [&](int i) {
+    return MakeRectangle(before[static_cast<std::size_t>(i)], RakeLength(scenario.robot.rake),
+                         scenario.robot.rake.width);
+  };
+  EXPECT_FALSE(PolygonsOverlap(body(hit.rake), body(hit.other_rake)));
+}
+
 TEST(SimulatorStep, APlannerSwappedInTakesOverAtReset) {
   const ScenarioDef scenario = LoadScenario(kScenarios + "long_wall.yaml");
   const World world = BuildWorld(scenario);

@@ -31,6 +31,7 @@ struct Metrics {
   int collisions = 0;
   int collisions_static = 0;
   int collisions_moving = 0;
+  int collisions_self = 0;  ///< rake against rake of the same chain
   double first_collision_time_s = -1.0;  ///< -1 if none
   std::int64_t steps = 0;
   double planner_us_per_step = 0.0;  ///< wall-clock (not part of the trace hash)

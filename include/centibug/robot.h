@@ -43,7 +43,7 @@ inline bool HasOdometryNoise(const OdometryNoiseDef& def) {
 struct ChainDef {
   int rakes = 6;                 ///< N >= 1; rake 0 is the head and carries the sensor
   RakeDef rake;
-  double hitch_spacing = 0.065;  ///< [m] distance between consecutive rake centres along the path
+  double hitch_spacing = 0.065;  ///< h [m]: straight distance between consecutive rake centres
   double speed = 0.2;            ///< v [m/s], constant
   double turn_rate = 1.0;        ///< omega [rad/s], constant, for turns and sensor pans
   /// Omega [rad]: largest angle between a rake and the chord to its predecessor (eq 6-7).
@@ -52,7 +52,15 @@ struct ChainDef {
   OdometryNoiseDef odometry;
 };
 
-/// Length of the chain measured along the path, head centre to tail centre.
+/// The largest joint limit Omega [rad] a chain of these rakes can use: at most pi/2 (beyond
+/// it a rigid hitch pulled along the head's path would push its follower back instead), and
+/// no larger than keeps neighbouring rakes, and rakes one apart, from overlapping at any
+/// joint angles up to it (checked on a half-degree grid). 0 if neighbours overlap even with
+/// the chain straight (hitch_spacing <= front + rear). The loader rejects larger limits.
+double LargestUsableJointAngle(const ChainDef& def);
+
+/// (N - 1) * h [m]: head centre to tail centre when the chain is straight (along a bent path
+/// the rigid hitches make it shorter end to end).
 double ChainLength(const ChainDef& def);
 
 /// A polyline with cumulative arc length.
@@ -74,16 +82,31 @@ class Path {
   /// Unit tangent at arc length s (of the segment containing s; the first or last outside).
   /// At a vertex (within 1e-12 m) the segment leaving it; +x for fewer than two points.
   Vec2 TangentAt(double s) const;
+  /// The segment a point at arc s backs along: the one with start_arc < s <= its end (the
+  /// first for s <= 0), its start's arc length [m] and unit direction (+x for fewer than two
+  /// points).
+  struct Segment {
+    double start_arc = 0.0;
+    Vec2 direction{1.0, 0.0};
+  };
+  Segment SegmentBehind(double s) const;
 
  private:
   std::vector<Vec2> points_;
   std::vector<double> cumulative_;
 };
 
+/// One step of backing (Chain::Reverse): a turn in place toward the path, or a move along it.
+struct ReverseMotion {
+  double moved = 0.0;   ///< [m] >= 0, backed along the path
+  double turned = 0.0;  ///< [rad] signed head turn made to face along the path
+};
+
 /// Chain state. The head's centre moves along a path (stop-turn-go: straight segments,
-/// turns in place). Rake i's centre sits exactly on that path, i * hitch_spacing behind the
-/// head (zero off-tracking); its heading points along the chord to its predecessor's centre.
-/// The path starts with a straight stretch behind the head, so the chain starts straight.
+/// turns in place). Rake i's centre sits exactly on that path (zero off-tracking), behind its
+/// predecessor's centre at a straight distance of hitch_spacing (a rigid hitch: the first
+/// such point walking back along the path); its heading points along that chord. The path
+/// starts with a straight stretch behind the head, so the chain starts straight.
 class Chain {
  public:
   /// Straight chain behind `head_start` (centre [m], heading [rad]). Throws
@@ -123,15 +146,24 @@ class Chain {
   double Turn(double delta);
   /// Drives forward along the head's heading by distance >= 0 [m]; returns it.
   double Forward(double distance);
-  /// Backs along the travelled path by up to distance >= 0 [m]; returns the distance made.
-  double Reverse(double distance);
+  /// One step of backing along the travelled path, within the turn rate: if the head does
+  /// not face along the path segment behind it (it turned in place, or it reached a corner
+  /// of its path), it turns toward that direction by at most max_turn [rad] and does not
+  /// move; otherwise it backs by up to distance >= 0 [m], never past that segment's start
+  /// nor past ReversibleDistance.
+  ReverseMotion Reverse(double distance, double max_turn);
   /// Pans the sensor by delta [rad], clamped to +-pan_limit; returns the pan made.
   double Pan(double delta, double pan_limit);
 
  private:
+  void PlaceFollowers();
+  /// The head and the next two rakes lie on one straight segment of the path.
+  bool FrontOnOneSegment() const;
+
   ChainDef def_;
   Path path_;
   double s_ = 0.0;
+  std::vector<double> rake_arcs_;  ///< arc length of each rake's centre, head first
   double head_heading_ = 0.0;
   double pan_ = 0.0;
 };

@@ -54,11 +54,15 @@ struct Frame {
   std::optional<Pose2> believed_head;
 };
 
+/// A contact as it starts: rake `rake` with an obstacle, or (self) with another rake.
 struct CollisionEvent {
   double time = 0.0;
   int rake = 0;
-  int obstacle_id = 0;
+  int obstacle_id = 0;  ///< -1 for a self-collision
   bool moving = false;
+  /// A self-collision: `rake` overlaps rake `other_rake` (> rake) of the same chain.
+  bool self = false;
+  int other_rake = -1;
 };
 
 struct Trace {

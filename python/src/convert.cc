@@ -90,6 +90,8 @@ py::dict TraceArrays(const Trace& trace) {
     item["rake"] = event.rake;
     item["obstacle_id"] = event.obstacle_id;
     item["moving"] = event.moving;
+    item["kind"] = event.self ? "self" : event.moving ? "moving" : "static";
+    item["other_rake"] = event.other_rake;
     collisions.append(item);
   }
 

@@ -200,6 +200,7 @@ CsvRow MakeRow(const Suite& suite, const RunSpec& run, const std::string& git_re
   set("time_cost_tc_s", Fixed(metrics->time_cost_tc_s));
   if (!metrics->clearance_capped) set("min_clearance_m", Fixed(metrics->min_clearance_m));
   set("collisions", std::to_string(metrics->collisions));
+  set("collisions_self", std::to_string(metrics->collisions_self));
   set("steps", std::to_string(metrics->steps));
   set("planner_us_per_step", fmt::format("{:.2f}", metrics->planner_us_per_step));
   set("wall_s", fmt::format("{:.4f}", wall_s));
@@ -218,7 +219,7 @@ const std::vector<std::string>& CsvColumns() {
       "reason",       "path_length_m",  "optimal_m",
       "path_ratio",   "octile_m",       "max_time_s",
       "sim_time_s",   "time_cost_tc_s", "min_clearance_m",
-      "collisions",   "steps",          "planner_us_per_step",
+      "collisions",   "collisions_self", "steps",   "planner_us_per_step",
       "wall_s",       "git_revision",   "trace_hash"};
   return columns;
 }

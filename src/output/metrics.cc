@@ -161,7 +161,9 @@ Metrics ComputeMetrics(const ScenarioDef& scenario, const Trace& trace) {
 
   m.collisions = static_cast<int>(trace.collisions.size());
   for (const CollisionEvent& event : trace.collisions) {
-    if (event.moving) {
+    if (event.self) {
+      ++m.collisions_self;
+    } else if (event.moving) {
       ++m.collisions_moving;
     } else {
       ++m.collisions_static;

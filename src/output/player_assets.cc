@@ -736,9 +736,11 @@ std::string_view PlayerScript() {
       row('path length', num(m.head_path_length_m, 3) + ' m') +
       row('sim time', num(m.sim_time_s, 2) + ' s') +
       row('steps', m.steps) +
-      row('collisions', m.collisions + (data.collisions.length ? ' (obstacle ' +
-        data.collisions.map((c) => c.id).filter((id, i, all) => all.indexOf(id) === i)
-          .map((id) => '<a class="obstacle" data-obstacle="' + id + '">' + id + '</a>').join(', ') + ')' : '')) +
+      row('collisions', m.collisions + (data.collisions.some((c) => !c.self) ? ' (obstacle ' +
+        data.collisions.filter((c) => !c.self).map((c) => c.id).filter((id, i, all) => all.indexOf(id) === i)
+          .map((id) => '<a class="obstacle" data-obstacle="' + id + '">' + id + '</a>').join(', ') + ')' : '') +
+        (data.collisions.some((c) => c.self) ? ' (self: ' + data.collisions.filter((c) => c.self)
+          .map((c) => 'rake ' + c.rake + ' / ' + c.other).join(', ') + ')' : '')) +
       row('min clearance', m.min_clearance_m === null ? 'none within 10 m' : num(m.min_clearance_m, 3) + ' m') +
       (data.frame_stride > 1 ? row('frames shown', 'every ' + data.frame_stride + ' of ' + data.total_frames) : '');
     document.querySelectorAll('a.obstacle').forEach((a) => a.addEventListener('click', (e) => {

@@ -217,11 +217,16 @@ json PlayerData(const ScenarioDef& scenario, const World& world, const Trace& tr
 
   json collisions = json::array();
   for (const CollisionMark& mark : CollisionMarks(trace)) {
-    collisions.push_back({{"t", Number(mark.time)},
-                          {"p", Point(mark.position)},
-                          {"moving", mark.moving},
-                          {"id", mark.obstacle_id},
-                          {"rake", mark.rake}});
+    json item = {{"t", Number(mark.time)},
+                 {"p", Point(mark.position)},
+                 {"moving", mark.moving},
+                 {"id", mark.obstacle_id},
+                 {"rake", mark.rake}};
+    if (mark.self) {
+      item["self"] = true;
+      item["other"] = mark.other_rake;
+    }
+    collisions.push_back(item);
   }
   data["collisions"] = collisions;
 

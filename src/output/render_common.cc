@@ -136,7 +136,7 @@ std::vector<CollisionMark> CollisionMarks(const Trace& trace) {
         frame == trace.frames.end() ? StateRakes(trace, trace.frames.size()) : frame->rakes;
     if (event.rake < 0 || static_cast<std::size_t>(event.rake) >= rakes.size()) continue;
     marks.push_back({event.time, rakes[static_cast<std::size_t>(event.rake)].position, event.moving,
-                     event.obstacle_id, event.rake});
+                     event.obstacle_id, event.rake, event.self, event.other_rake});
   }
   return marks;
 }

@@ -79,6 +79,8 @@ struct CollisionMark {
   bool moving = false;
   int obstacle_id = 0;  ///< as the simulator reports it (grids: -1 - grid index)
   int rake = 0;
+  bool self = false;    ///< a self-collision: `rake` with rake `other_rake`
+  int other_rake = -1;
 };
 std::vector<CollisionMark> CollisionMarks(const Trace& trace);
 

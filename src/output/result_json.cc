@@ -38,6 +38,7 @@ std::string ResultJson(const ScenarioDef& scenario, const Metrics& metrics) {
   result["collisions"] = metrics.collisions;
   result["collisions_static"] = metrics.collisions_static;
   result["collisions_moving"] = metrics.collisions_moving;
+  result["collisions_self"] = metrics.collisions_self;
   result["first_collision_time_s"] =
       metrics.first_collision_time_s < 0.0 ? json(nullptr) : Number(metrics.first_collision_time_s);
   result["steps"] = metrics.steps;

@@ -11,6 +11,8 @@
 
 #include "centibug/errors.h"
 #include "centibug/planner.h"
+
+#include "planners/common/body_guard.h"
 #include "planners/family.h"
 #include "planners/mcsb.h"
 
@@ -133,7 +135,13 @@ PlannerParams ResolveParams(const PlannerInfo& info, const PlannerParams& given)
 std::unique_ptr<Planner> MakePlanner(const std::string& name, const PlannerParams& given) {
   const PlannerInfo* info = FindPlanner(name);
   if (info == nullptr) throw std::invalid_argument("unknown planner '" + name + "'");
-  return info->make(ResolveParams(*info, given));
+  std::unique_ptr<Planner> planner = info->make(ResolveParams(*info, given));
+  // Built-in planners plan for the head; the guard keeps it out of its own chain. A user's
+  // planner is run as written (it may well mean to test exactly that).
+  const std::vector<PlannerInfo>& built_in = PlannerRegistry();
+  const bool is_built_in = std::any_of(built_in.begin(), built_in.end(),
+                                       [&](const PlannerInfo& row) { return row.name == name; });
+  return is_built_in ? planner_common::GuardBody(std::move(planner)) : std::move(planner);
 }
 
 }  // namespace centibug

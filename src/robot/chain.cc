@@ -1,4 +1,5 @@
-// Follow-the-leader chain kinematics: every rake centre rides on the head's path.
+// Follow-the-leader chain kinematics with rigid hitches: every rake centre rides on the head's
+// path, one straight hitch spacing behind its predecessor.
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -6,35 +7,16 @@
 
 #include "centibug/robot.h"
 #include "robot/drive_on.h"
+#include "robot/rigid_hitch.h"
 
 namespace centibug {
 namespace {
 
-// Two rake centres closer than this give no usable chord [m].
-constexpr double kCoincident = 1e-12;
-// Rounding allowance on the joint limit [rad], and the resolution of AllowedTurn [rad].
+// Rounding allowance on the joint limit [rad], the resolution of AllowedTurn [rad], and how
+// far the head's heading may differ from its path and still count as along it [rad].
 constexpr double kJointSlack = 1e-12;
-constexpr double kTurnResolution = 1e-10;
-
-// The last `length` [m] of `path` before arc s [m], relative to the point at s.
-robot_detail::PathBehind PathBefore(const Path& path, double s, double length) {
-  const Vec2 head = path.PointAt(s);
-  const std::vector<Vec2>& points = path.points();
-  const std::vector<double>& arcs = path.arcs();
-  robot_detail::PathBehind behind;
-  behind.points.push_back(path.PointAt(s - length) - head);
-  behind.arcs.push_back(-length);
-  // The vertices strictly inside the stretch, then the point at s itself.
-  auto k = static_cast<std::size_t>(std::upper_bound(arcs.begin(), arcs.end(), s - length) -
-                                    arcs.begin());
-  for (; k < points.size() && arcs[k] < s; ++k) {
-    behind.points.push_back(points[k] - head);
-    behind.arcs.push_back(arcs[k] - s);
-  }
-  behind.points.push_back({0.0, 0.0});
-  behind.arcs.push_back(0.0);
-  return behind;
-}
+constexpr double kTurnResolution = 1e-9;
+constexpr double kAlongPath = 1e-9;
 
 }  // namespace
 
@@ -49,18 +31,24 @@ Chain::Chain(const ChainDef& def, const Pose2& head_start)
   path_.Append(head_start.position - UnitFromAngle(head_heading_) * length);
   path_.Append(head_start.position);
   s_ = path_.Length();
+  PlaceFollowers();
+}
+
+// Rigid hitches: each follower one chord behind its predecessor (docs/robot.md).
+void Chain::PlaceFollowers() {
+  rake_arcs_.resize(static_cast<std::size_t>(size()));
+  rake_arcs_[0] = s_;
+  for (std::size_t i = 1; i < rake_arcs_.size(); ++i) {
+    rake_arcs_[i] = robot_detail::ChordBack(path_, rake_arcs_[i - 1], def_.hitch_spacing);
+  }
 }
 
 Pose2 Chain::RakePose(int i) const {
   assert(i >= 0 && i < size());
-  const Vec2 center = path_.PointAt(s_ - static_cast<double>(i) * def_.hitch_spacing);
+  const auto k = static_cast<std::size_t>(i);
+  const Vec2 center = path_.PointAt(rake_arcs_[k]);
   if (i == 0) return {center, head_heading_};
-  const Vec2 ahead = path_.PointAt(s_ - static_cast<double>(i - 1) * def_.hitch_spacing);
-  const Vec2 chord = ahead - center;
-  if (Norm(chord) < kCoincident) {
-    return {center, AngleOf(path_.TangentAt(s_ - static_cast<double>(i) * def_.hitch_spacing))};
-  }
-  return {center, AngleOf(chord)};
+  return {center, AngleOf(path_.PointAt(rake_arcs_[k - 1]) - center)};
 }
 
 std::vector<Pose2> Chain::RakePoses() const {
@@ -86,11 +74,19 @@ double Chain::JointAngle(int i) const {
   return WrapAngle(RakePose(follower - 1).heading - RakePose(follower).heading);
 }
 
-// Exact: a turn fits if the joints meet the limit at every moment of the straight drive after
-// it (MaxJointDrivingOn maximises them analytically), and the largest fitting turn is found
-// by bisection. Only joints that the new heading can still reach are checked: the others lie
-// on the travelled path, whose every stretch was checked in the same way when the turn
-// before it was made. The chain starts straight, so no joint ever exceeds the limit.
+bool Chain::FrontOnOneSegment() const {
+  const double back = rake_arcs_[static_cast<std::size_t>(std::min(2, size() - 1))];
+  const std::vector<double>& arcs = path_.arcs();
+  const auto first = std::upper_bound(arcs.begin(), arcs.end(), back);
+  return first == arcs.end() || *first >= s_;
+}
+
+// A turn fits if no joint exceeds the limit during it or at any moment of the straight drive
+// after it (MaxJointDrivingOn); the largest fitting turn is found by bisection. While the
+// head and the next two rakes lie on one straight segment, that drive passes a single corner
+// of the turn's angle, whose joints never exceed it: the head room alone decides. Joints
+// further back lie on the travelled path, checked when the turn that made it was allowed.
+// The chain starts straight, so no joint ever exceeds the limit.
 double Chain::AllowedTurn(int sign) const {
   const double omega = def_.max_joint_angle;
   // |WrapAngle(...)| <= pi, so a limit of pi or more never binds.
@@ -98,12 +94,11 @@ double Chain::AllowedTurn(int sign) const {
   const double direction = sign >= 0 ? 1.0 : -1.0;
   // During the turn in place only the head's joint moves, by exactly the turn.
   const double head_room = std::max(0.0, omega - direction * JointAngle(1));
-  // Far enough back for the joint two chords behind the head (and for the tail's chord).
-  const double back = std::min(2.0, static_cast<double>(size() - 1)) * def_.hitch_spacing;
-  const robot_detail::PathBehind behind = PathBefore(path_, s_, back);
+  if (FrontOnOneSegment()) return head_room;
+  const double limit = omega + kJointSlack;
   const auto fits = [&](double turn) {
-    return robot_detail::MaxJointDrivingOn(behind, head_heading_ + direction * turn,
-                                           def_.hitch_spacing, size()) <= omega + kJointSlack;
+    return robot_detail::MaxJointDrivingOn(path_, s_, head_heading_ + direction * turn,
+                                           def_.hitch_spacing, size(), limit) <= limit;
   };
   if (fits(head_room)) return head_room;
   // Bisection keeps `fitting` a turn that fits (0 does: the path so far was checked when its
@@ -135,17 +130,40 @@ double Chain::Forward(double distance) {
   path_.Append(head + UnitFromAngle(head_heading_) * distance);
   // Track the path's own length (not s_ + distance) so that s_ never drifts off its end.
   s_ = path_.Length();
+  PlaceFollowers();
   return distance;
 }
 
-double Chain::Reverse(double distance) {
-  if (!std::isfinite(distance) || distance <= 0.0) return 0.0;
-  const double made = std::min(distance, ReversibleDistance());
-  if (made <= 0.0) return 0.0;
-  s_ -= made;
-  // The whole chain retraces its path backwards, so the head lies along the path.
-  head_heading_ = AngleOf(path_.TangentAt(s_));
-  return made;
+// Backing retraces the path segment by segment. The head must face along the segment it
+// backs along; where it does not (it turned in place, or it reached a corner of its path)
+// it first turns toward it at the turn rate, exactly as it turned there on the way out.
+// Followers retrace their own places, since they are a function of the head's arc.
+ReverseMotion Chain::Reverse(double distance, double max_turn) {
+  ReverseMotion motion;
+  if (!std::isfinite(distance) || distance <= 0.0 || !(max_turn >= 0.0)) return motion;
+  const double reversible = ReversibleDistance();
+  if (reversible <= 0.0) return motion;
+  const Path::Segment behind = path_.SegmentBehind(s_);
+  const double misalign = WrapAngle(AngleOf(behind.direction) - head_heading_);
+  if (std::abs(misalign) > kAlongPath) {
+    motion.turned = std::copysign(std::min(std::abs(misalign), max_turn), misalign);
+    head_heading_ = WrapAngle(head_heading_ + motion.turned);
+    return motion;
+  }
+  const double to_corner = s_ - behind.start_arc;
+  motion.moved = std::min({distance, reversible, to_corner});
+  if (motion.moved <= 0.0) return motion;
+  // Land exactly on the corner or the start, so that no sliver of a segment is left.
+  if (motion.moved == to_corner) {
+    s_ = behind.start_arc;
+  } else if (motion.moved == reversible) {
+    s_ = ChainLength(def_);
+  } else {
+    s_ -= motion.moved;
+  }
+  head_heading_ = AngleOf(behind.direction);
+  PlaceFollowers();
+  return motion;
 }
 
 double Chain::Pan(double delta, double pan_limit) {

@@ -1,127 +1,139 @@
-// Joint angles along a straight drive, maximised exactly piece by piece.
+// Joint angles along a straight drive after a turn, for rigid hitches.
 //
-// Rake centres sit on the head's path at spacing h, so with m the arc length of a rake's
-// centre ahead of the head (m <= 0 behind it), that rake's joint sits between the chord A(m)
-// over the arc [m - h, m] and the chord B(m) over [m, m + h] (the head's heading is the
-// direction of the path ahead, the straight drive, so B = h * heading for the head). Driving
-// on by d moves every joint's m forward by d; over the whole drive the joints therefore
-// sweep m over [m_low, h] with m_low = -(rakes - 2) h, no lower than -h: further back both
-// chords lie on the travelled path, and beyond h both lie on the straight drive (joint 0).
-// Between breakpoints (where m, m - h or m + h passes a vertex) A and B are affine in m, so
-// cross(A, B) and dot(A, B) are quadratics and the joint angle atan2(cross, dot) has its
-// extremes at the piece ends or where cross' dot - cross dot' = 0, a quadratic (the cubic
-// terms cancel). Checking those points gives the exact maximum.
+// With rigid hitches every follower's place is a function of its predecessor's place on the
+// path (robot_detail::ChordBack), so the joint of follower i >= 2 is a function J(p) of the
+// arc p of rake i - 2 alone (the angle between the chords P(p) -> Q and Q -> R, Q one hitch
+// behind P and R one behind Q), and the head's joint is a function J0(d) of the distance d
+// driven (the head's heading against the chord from rake 1). Driving straight on moves p
+// forward; configurations with p on the travelled path were met before, when the head was
+// there, and checked then. New ones have p on the straight drive: p in [0, 2h] (beyond that,
+// P, Q and R all lie on the drive and J = 0), and d in [0, h] for the head's joint.
+//
+// The placements solve circle-path intersections, so J has no closed-form extremes. Both
+// functions are smooth between breakpoints, where a rake behind the front one passes a path
+// vertex; each piece between breakpoints is sampled and its best sample refined by golden-
+// section search (to about 1e-9 of the piece). (The follow-the-leader model's joints were
+// affine pieces with closed-form extremes; see docs/robot.md.)
 #include "robot/drive_on.h"
 
 #include <algorithm>
-#include <array>
 #include <cassert>
 #include <cmath>
+#include <functional>
+#include <vector>
+
+#include "robot/rigid_hitch.h"
 
 namespace centibug::robot_detail {
 namespace {
 
-// Roots of a u^2 + b u + c = 0 in the open interval (0, 1), at most two.
-struct Roots {
-  std::array<double, 2> u{};
-  int count = 0;
-  void Add(double x) {
-    if (x > 0.0 && x < 1.0) u[static_cast<std::size_t>(count++)] = x;
-  }
-};
+constexpr int kSamplesPerPiece = 4;
+constexpr int kGoldenIterations = 28;
 
-Roots RootsInUnitInterval(double a, double b, double c) {
-  Roots roots;
-  if (a == 0.0) {
-    if (b != 0.0) roots.Add(-c / b);
-    return roots;
-  }
-  const double disc = b * b - 4.0 * a * c;
-  if (disc < 0.0) return roots;
-  // The numerically stable pair: q / a and c / q.
-  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-  roots.Add(q / a);
-  if (q != 0.0) roots.Add(c / q);
-  return roots;
-}
-
-// Largest |angle from A(u) to B(u)| for u in [0, 1], A and B affine in u.
-double PieceMax(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
-  const Vec2 da = a1 - a0;
-  const Vec2 db = b1 - b0;
-  const double c0 = Cross(a0, b0);
-  const double c1 = Cross(a0, db) + Cross(da, b0);
-  const double c2 = Cross(da, db);
-  const double e0 = Dot(a0, b0);
-  const double e1 = Dot(a0, db) + Dot(da, b0);
-  const double e2 = Dot(da, db);
-  const auto cross = [&](double u) { return c0 + u * (c1 + u * c2); };
-  const auto dot = [&](double u) { return e0 + u * (e1 + u * e2); };
-  const auto angle = [&](double u) { return std::abs(std::atan2(cross(u), dot(u))); };
-  // The angle passes +-pi where the chords turn antiparallel: the worst a joint can be.
-  const Roots flips = RootsInUnitInterval(c2, c1, c0);
-  for (int k = 0; k < flips.count; ++k) {
-    if (dot(flips.u[static_cast<std::size_t>(k)]) < 0.0) return kPi;
-  }
-  double worst = std::max(angle(0.0), angle(1.0));
-  const Roots extremes =
-      RootsInUnitInterval(c2 * e1 - c1 * e2, 2.0 * (c2 * e0 - c0 * e2), c1 * e0 - c0 * e1);
-  for (int k = 0; k < extremes.count; ++k) {
-    worst = std::max(worst, angle(extremes.u[static_cast<std::size_t>(k)]));
+// Max of f over the pieces between consecutive `cuts` (sorted, covering the domain): each
+// piece is sampled, then searched by golden section around its best sample. Stops early
+// once a value above stop_above is seen.
+double PiecewiseMax(const std::function<double(double)>& f, const std::vector<double>& cuts,
+                    double stop_above) {
+  constexpr double kInverseGolden = 0.6180339887498949;
+  double worst = 0.0;
+  for (std::size_t piece = 0; piece + 1 < cuts.size(); ++piece) {
+    const double a = cuts[piece];
+    const double step = (cuts[piece + 1] - a) / kSamplesPerPiece;
+    if (!(step > 0.0)) continue;
+    int best = 0;
+    double best_value = -1.0;
+    for (int k = 0; k <= kSamplesPerPiece; ++k) {
+      const double v = f(a + step * k);
+      if (v > best_value) best_value = v, best = k;
+    }
+    worst = std::max(worst, best_value);
+    if (worst > stop_above) return worst;
+    double lo = a + step * std::max(0, best - 1);
+    double hi = a + step * std::min(kSamplesPerPiece, best + 1);
+    double x1 = hi - kInverseGolden * (hi - lo);
+    double x2 = lo + kInverseGolden * (hi - lo);
+    double f1 = f(x1);
+    double f2 = f(x2);
+    for (int i = 0; i < kGoldenIterations; ++i) {
+      if (f1 < f2) {
+        lo = x1, x1 = x2, f1 = f2;
+        x2 = lo + kInverseGolden * (hi - lo);
+        f2 = f(x2);
+      } else {
+        hi = x2, x2 = x1, f2 = f1;
+        x1 = hi - kInverseGolden * (hi - lo);
+        f1 = f(x1);
+      }
+    }
+    worst = std::max({worst, f1, f2});
+    if (worst > stop_above) return worst;
   }
   return worst;
 }
 
-// The path behind the head followed by the straight drive, by arc length relative to the
-// head.
-class DrivePath {
- public:
-  DrivePath(const PathBehind& behind, double heading)
-      : behind_(behind), ahead_(UnitFromAngle(heading)) {}
-
-  Vec2 At(double arc) const {
-    if (arc >= 0.0) return ahead_ * arc;  // the head is the origin
-    const std::vector<double>& arcs = behind_.arcs;
-    // First point at or beyond `arc` (the window is a handful of points).
-    std::size_t k = 1;
-    while (k + 1 < arcs.size() && arcs[k] < arc) ++k;
-    const double length = arcs[k] - arcs[k - 1];
-    const double f = length > 0.0 ? std::clamp((arc - arcs[k - 1]) / length, 0.0, 1.0) : 0.0;
-    return behind_.points[k - 1] + (behind_.points[k] - behind_.points[k - 1]) * f;
+// Sorted cuts of [0, length]: its ends and the values in between.
+std::vector<double> Cuts(std::vector<double> inside, double length) {
+  std::vector<double> cuts = {0.0, length};
+  for (const double x : inside) {
+    if (x > 0.0 && x < length) cuts.push_back(x);
   }
-
- private:
-  const PathBehind& behind_;
-  Vec2 ahead_;
-};
+  std::sort(cuts.begin(), cuts.end());
+  return cuts;
+}
 
 }  // namespace
 
-double MaxJointDrivingOn(const PathBehind& behind, double heading, double spacing, int rakes) {
-  assert(rakes >= 2 && spacing > 0.0 && behind.points.size() >= 2);
-  assert(behind.points.size() == behind.arcs.size());
+double MaxJointDrivingOn(const Path& path, double s, double heading, double spacing, int rakes,
+                         double stop_above) {
+  assert(rakes >= 2 && spacing > 0.0);
   const double h = spacing;
-  const double m_low = rakes >= 3 ? -h : 0.0;
-  const double m_high = h;
-  // Breakpoints of the pieces: every vertex (the head included) at m, m - h or m + h.
-  std::vector<double> cuts = {m_low, m_high};
-  for (std::size_t k = 1; k < behind.arcs.size(); ++k) {
-    for (const double m : {behind.arcs[k] - h, behind.arcs[k], behind.arcs[k] + h}) {
-      if (m > m_low && m < m_high) cuts.push_back(m);
-    }
+  // The stretch of path the new configurations can reach: from one hitch behind where rake
+  // min(2, rakes - 1) is now (followers only move forward while the head drives on) to the
+  // head, then the straight drive.
+  double from = s;
+  for (int i = 0; i < std::min(2, rakes - 1); ++i) from = ChordBack(path, from, h);
+  from = ChordBack(path, from, h);
+  Path local;
+  local.Append(path.PointAt(from));
+  const std::vector<double>& arcs = path.arcs();
+  const std::vector<Vec2>& points = path.points();
+  for (auto k = static_cast<std::size_t>(std::upper_bound(arcs.begin(), arcs.end(), from) -
+                                         arcs.begin());
+       k < points.size() && arcs[k] < s; ++k) {
+    local.Append(points[k]);
   }
-  std::sort(cuts.begin(), cuts.end());
-  const DrivePath path(behind, heading);
-  // Chords scaled to unit length keep the quadratics' coefficients of order one.
-  const auto chord_a = [&](double m) { return (path.At(m) - path.At(m - h)) / h; };
-  const auto chord_b = [&](double m) { return (path.At(m + h) - path.At(m)) / h; };
-  double worst = 0.0;
-  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-    const double m0 = cuts[k];
-    const double m1 = cuts[k + 1];
-    worst = std::max(worst, PieceMax(chord_a(m0), chord_a(m1), chord_b(m0), chord_b(m1)));
+  const Vec2 head = path.PointAt(s);
+  local.Append(head);
+  const double head_arc = local.Length();
+  local.Append(head + UnitFromAngle(heading) * (3.0 * h));
+
+  // Breakpoints: where the rake one hitch behind (q_cuts) or two hitches behind (r_cuts) the
+  // front one passes a vertex of the path, the head's included.
+  std::vector<double> q_cuts;
+  std::vector<double> r_cuts;
+  for (std::size_t k = 0; k + 1 < local.arcs().size(); ++k) {
+    const double q_front = ChordForward(local, local.arcs()[k], h);
+    q_cuts.push_back(q_front - head_arc);
+    r_cuts.push_back(ChordForward(local, q_front, h) - head_arc);
   }
-  return worst;
+  const auto head_joint = [&](double d) {
+    const Vec2 p = local.PointAt(head_arc + d);
+    const Vec2 q = local.PointAt(ChordBack(local, head_arc + d, h));
+    return std::abs(WrapAngle(heading - AngleOf(p - q)));
+  };
+  double worst = PiecewiseMax(head_joint, Cuts(q_cuts, h), stop_above);
+  if (rakes < 3 || worst > stop_above) return worst;
+  const auto follower_joint = [&](double p_arc) {
+    const double p_at = head_arc + p_arc;
+    const double q_at = ChordBack(local, p_at, h);
+    const Vec2 p = local.PointAt(p_at);
+    const Vec2 q = local.PointAt(q_at);
+    const Vec2 r = local.PointAt(ChordBack(local, q_at, h));
+    return std::abs(WrapAngle(AngleOf(p - q) - AngleOf(q - r)));
+  };
+  q_cuts.insert(q_cuts.end(), r_cuts.begin(), r_cuts.end());
+  return std::max(worst, PiecewiseMax(follower_joint, Cuts(q_cuts, 2.0 * h), stop_above));
 }
 
 }  // namespace centibug::robot_detail

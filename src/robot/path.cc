@@ -83,4 +83,12 @@ Vec2 Path::TangentAt(double s) const {
   return Normalized(points_[k + 1] - points_[k]);
 }
 
+Path::Segment Path::SegmentBehind(double s) const {
+  if (points_.size() < 2) return {};
+  const auto it = std::lower_bound(cumulative_.begin(), cumulative_.end(), s);
+  auto k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin(), 1)) - 1;
+  k = std::min(k, points_.size() - 2);
+  return {cumulative_[k], Normalized(points_[k + 1] - points_[k])};
+}
+
 }  // namespace centibug

@@ -28,6 +28,30 @@ RakeDef ParseRake(const Field& rake) {
   return def;
 }
 
+// The joint limit must be one the chain's bodies allow (docs/robot.md "Rigid hitch").
+void CheckBodyFits(const Field& robot, const ChainDef& def) {
+  if (def.rakes < 2) return;
+  const std::optional<Field> hitch = robot.Optional("hitch_spacing");
+  const std::optional<Field> rake = robot.Optional("rake");
+  const double length = RakeLength(def.rake);
+  if (!(def.hitch_spacing > length)) {
+    const Field& at = hitch ? *hitch : rake ? *rake : robot;
+    at.Fail("hitch_spacing must be > the rake's front + rear (neighbouring rakes would overlap "
+            "with the chain straight), got hitch_spacing " + FormatNumber(def.hitch_spacing) +
+            " and front + rear " + FormatNumber(length));
+  }
+  const double usable = LargestUsableJointAngle(def);
+  if (def.max_joint_angle > usable + 1e-12) {
+    const std::optional<Field> joint = robot.Optional("max_joint_angle_deg");
+    const Field& at = joint ? *joint : hitch ? *hitch : rake ? *rake : robot;
+    at.Fail("max_joint_angle_deg " + FormatNumber(RadToDeg(def.max_joint_angle)) +
+            " is more than this chain's rakes allow: beyond " + FormatNumber(RadToDeg(usable)) +
+            " degrees two rakes of " + FormatNumber(length) + " x " +
+            FormatNumber(def.rake.width) + " m at a hitch spacing of " +
+            FormatNumber(def.hitch_spacing) + " m overlap");
+  }
+}
+
 OdometryNoiseDef ParseOdometry(const Field& odometry) {
   odometry.ExpectKeys({"per_metre", "per_radian"});
   OdometryNoiseDef def;
@@ -52,7 +76,8 @@ ChainDef ParseRobot(const Field& robot) {
   def.speed = NumberOr(robot, "speed", def.speed, PositiveUpTo(kMaxSpeed));
   def.turn_rate = DegreesOr(robot, "turn_rate_deg", def.turn_rate, PositiveUpTo(kMaxTurnRateDeg));
   def.max_joint_angle =
-      DegreesOr(robot, "max_joint_angle_deg", def.max_joint_angle, Between(0, false, 180, true));
+      DegreesOr(robot, "max_joint_angle_deg", def.max_joint_angle, Between(0, false, 90, true));
+  CheckBodyFits(robot, def);
   if (const std::optional<Field> odometry = robot.Optional("odometry")) {
     def.odometry = ParseOdometry(*odometry);
   }

@@ -19,8 +19,26 @@
 namespace centibug {
 namespace {
 
-// (rake, obstacle id) pairs in contact.
+// (rake, obstacle id) pairs in contact; for self-contacts (rake, other rake).
 using ContactSet = std::set<std::pair<int, int>>;
+
+// Pairs of rakes whose bodies overlap (touching within kGeomEps counts), i < j. Neighbours
+// are included: their rigid hitch keeps them apart (the loader's joint range), so an overlap
+// of neighbours is as real a failure as any other. Bounding boxes first: most pairs are far.
+ContactSet SelfOverlaps(const std::vector<Polygon>& rakes) {
+  ContactSet pairs;
+  std::vector<Aabb> boxes;
+  boxes.reserve(rakes.size());
+  for (const Polygon& rake : rakes) boxes.push_back(BoundsOf(rake));
+  for (std::size_t i = 0; i < rakes.size(); ++i) {
+    for (std::size_t j = i + 1; j < rakes.size(); ++j) {
+      if (Overlaps(boxes[i], boxes[j]) && PolygonsOverlap(rakes[i], rakes[j])) {
+        pairs.insert({static_cast<int>(i), static_cast<int>(j)});
+      }
+    }
+  }
+  return pairs;
+}
 
 std::string Describe(double value) {
   std::ostringstream out;
@@ -62,7 +80,12 @@ StepMotion Execute(const MotionCommand& command, const Problem& problem, Chain& 
       if (amount > 0.0) motion.moved = chain.Forward(std::min(amount, max_move));
       break;
     case CommandType::kReverse:
-      if (amount > 0.0) motion.moved = chain.Reverse(std::min(amount, max_move));
+      if (amount > 0.0) {
+        // Facing along the path again at a corner is a turn in place, within the turn rate.
+        const ReverseMotion back = chain.Reverse(std::min(amount, max_move), max_turn);
+        motion.moved = back.moved;
+        motion.turned = std::abs(back.turned);
+      }
       break;
     case CommandType::kPan: {
       const double delta = std::clamp(amount - chain.pan(), -max_turn, max_turn);
@@ -96,6 +119,7 @@ struct Simulator::State {
   std::optional<sim_internal::OdometryDrift> odometry;  // only when robot.odometry drifts
   Pose2 sensor_pose;  // true sensor pose of the latest scan
   ContactSet contacts;  // (rake, obstacle) pairs in contact after the last step
+  ContactSet self_contacts;  // (rake, rake) pairs overlapping after the last step
   double t = 0.0;
   std::int64_t step = 0;
 };
@@ -137,6 +161,15 @@ void Simulator::Reset() {
   if (!trace_.collisions.empty()) {
     Finish(Outcome::kCollision, "the chain starts overlapping obstacle " +
                                     std::to_string(trace_.collisions.front().obstacle_id));
+    return;
+  }
+  const ContactSet overlapping = SelfOverlaps(RakePolygons(chain));
+  for (const auto& [i, j] : overlapping) trace_.collisions.push_back({0.0, i, -1, false, true, j});
+  if (!overlapping.empty()) {
+    Finish(Outcome::kCollision, "the chain starts with rake " +
+                                    std::to_string(overlapping.begin()->first) +
+                                    " overlapping rake " +
+                                    std::to_string(overlapping.begin()->second));
     return;
   }
   planner_->Reset(problem_);
@@ -260,6 +293,16 @@ bool Simulator::Step(Decision decision) {
         frame.min_clearance_moving, world_->MovingClearance(after[k], t_next, kClearanceCap));
   }
   s.contacts = std::move(now);
+  // Rakes move at most v dt or turn omega dt in a step, far less than a body's size, so two
+  // bodies cannot pass through each other between the ends of a step unseen.
+  ContactSet self_now = SelfOverlaps(after);
+  for (const auto& [i, j] : self_now) {
+    if (s.self_contacts.count({i, j}) == 0) {
+      trace_.collisions.push_back({t_next, i, -1, false, true, j});
+      ++frame.collisions;
+    }
+  }
+  s.self_contacts = std::move(self_now);
 
   frame.overlay = std::move(decision.overlay);
   if (config_.scan_record_every > 0 && s.step % config_.scan_record_every == 0) {
@@ -274,10 +317,12 @@ bool Simulator::Step(Decision decision) {
 
   if (new_collisions > 0 && config_.stop_on_collision) {
     const CollisionEvent& hit = trace_.collisions.back();
-    Finish(Outcome::kCollision, "rake " + std::to_string(hit.rake) + " hit " +
-                                    (hit.moving ? "moving" : "static") + " obstacle " +
-                                    std::to_string(hit.obstacle_id) + " at t = " +
-                                    Describe(hit.time) + " s");
+    const std::string what = hit.self ? "rake " + std::to_string(hit.other_rake) +
+                                            " of its own chain (self-collision)"
+                                      : std::string(hit.moving ? "moving" : "static") +
+                                            " obstacle " + std::to_string(hit.obstacle_id);
+    Finish(Outcome::kCollision, "rake " + std::to_string(hit.rake) + " hit " + what +
+                                    " at t = " + Describe(hit.time) + " s");
     return false;
   }
   CheckEndOrSense();

@@ -95,6 +95,11 @@ std::uint64_t TraceHash(const Trace& trace) {
     h.Add(event.rake);
     h.Add(event.obstacle_id);
     h.Add(event.moving);
+    // Only self-collisions add these, so that the hashes of other traces stay as they were.
+    if (event.self) {
+      h.Add(event.self);
+      h.Add(event.other_rake);
+    }
   }
   return h.value();
 }

@@ -1,5 +1,7 @@
 #include "planners/common/decision_engine.h"
 
+#include "planners/common/body_guard.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -148,7 +150,8 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
 
 std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observation, FacingGoal&) {
   if (const auto turn = FaceGoalTurn(observation, problem_.goal, steer_.angle_tolerance)) {
-    return turn;
+    // Not into its own body: then it decides from the heading it has.
+    if (!planner_common::StepMeetsOwnBody(observation, problem_, *turn)) return turn;
   }
   faced_at_ = observation.rakes.front().position;
   mode_ = Deciding{};
@@ -167,6 +170,11 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
       meets_moving) {
     state = SteerState::kBlocked;  // a moving obstacle would now meet the chain on this leg
     blocked_by_moving = true;
+  }
+  // The chain's own body is an obstacle like any other for the head.
+  if (state == SteerState::kMoving &&
+      planner_common::StepMeetsOwnBody(observation, problem_, steer.command)) {
+    state = SteerState::kBlocked;
   }
   // Creeping to ease the joint limit. A target too close to reach that way would be circled
   // for ever: give it up once the creep has covered more than the chain's length.

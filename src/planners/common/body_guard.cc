@@ -1,0 +1,85 @@
+// The body guard (docs/algorithms/README.md "The body guard").
+#include "planners/common/body_guard.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace centibug::planner_common {
+namespace {
+
+// The head's pose after one step of `command`, or the head as it is for other commands.
+Pose2 HeadAfterStep(const Pose2& head, const MotionCommand& command, const Problem& problem) {
+  if (!std::isfinite(command.amount)) return head;
+  switch (command.type) {
+    case CommandType::kForward: {
+      const double step = std::clamp(command.amount, 0.0, problem.chain.speed * problem.dt);
+      return {head.position + UnitFromAngle(head.heading) * step, head.heading};
+    }
+    case CommandType::kTurn: {
+      const double limit = problem.chain.turn_rate * problem.dt;
+      return {head.position, WrapAngle(head.heading + std::clamp(command.amount, -limit, limit))};
+    }
+    default:
+      return head;
+  }
+}
+
+}  // namespace
+
+std::optional<int> StepMeetsOwnBody(const Observation& observation, const Problem& problem,
+                                    const MotionCommand& command) {
+  if (observation.rakes.size() < 3) return std::nullopt;
+  if (command.type != CommandType::kForward && command.type != CommandType::kTurn) {
+    return std::nullopt;
+  }
+  const RakeDef& rake = problem.chain.rake;
+  const Polygon head =
+      MakeRectangle(HeadAfterStep(observation.rakes.front(), command, problem),
+                    RakeLength(rake) + 2.0 * kBodyGuardMargin, rake.width + 2.0 * kBodyGuardMargin);
+  for (std::size_t i = 2; i < observation.rakes.size(); ++i) {
+    if (PolygonsOverlap(head, MakeRectangle(observation.rakes[i], RakeLength(rake), rake.width))) {
+      return static_cast<int>(i);
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+class BodyGuard final : public Planner {
+ public:
+  explicit BodyGuard(std::unique_ptr<Planner> inner) : inner_(std::move(inner)) {}
+
+  void Reset(const Problem& problem) override {
+    problem_ = problem;
+    inner_->Reset(problem);
+  }
+
+  Decision Step(const Observation& observation) override {
+    Decision decision = inner_->Step(observation);
+    if (decision.status != PlannerStatus::kRunning) return decision;
+    const std::optional<int> rake = StepMeetsOwnBody(observation, problem_, decision.command);
+    if (!rake) return decision;
+    decision.reason = std::string(decision.command.type == CommandType::kForward ? "driving on"
+                                                                                  : "turning") +
+                      " would run the head into rake " + std::to_string(*rake) +
+                      " of its own chain (body guard)";
+    decision.status = PlannerStatus::kStuck;
+    decision.command = MotionCommand{};
+    return decision;
+  }
+
+ private:
+  std::unique_ptr<Planner> inner_;
+  Problem problem_;
+};
+
+}  // namespace
+
+std::unique_ptr<Planner> GuardBody(std::unique_ptr<Planner> planner) {
+  return std::make_unique<BodyGuard>(std::move(planner));
+}
+
+}  // namespace centibug::planner_common

@@ -1,0 +1,29 @@
+// The body guard: no built-in planner drives its head into its own chain.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "centibug/planner.h"
+
+namespace centibug::planner_common {
+
+/// [m] How close the head may come to a rake of its own chain (other than its neighbour)
+/// before the guard stops the move.
+inline constexpr double kBodyGuardMargin = 0.005;
+
+/// The rake (index >= 2) that one step of `command` (a turn or a forward move) would bring
+/// the head within kBodyGuardMargin of, at the observed poses; nullopt if none. Planners use
+/// it to treat their own body like an obstacle on the leg ahead.
+std::optional<int> StepMeetsOwnBody(const Observation& observation, const Problem& problem,
+                                    const MotionCommand& command);
+
+/// Wraps a planner: before each turn or forward step it asks for, the head's rectangle after
+/// that step (one step's worth, v dt or omega dt, inflated by kBodyGuardMargin) is tested
+/// against every rake from the second follower on, at the poses the planner observes. A step
+/// that would touch one ends the run `stuck`, saying which rake, instead of letting the
+/// simulator find the self-collision. Sensor-based: it uses only the observed poses and the
+/// robot's dimensions. Reversing retraces configurations the chain has had, and is let be.
+std::unique_ptr<Planner> GuardBody(std::unique_ptr<Planner> planner);
+
+}  // namespace centibug::planner_common

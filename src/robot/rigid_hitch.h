@@ -1,0 +1,18 @@
+// Rigid hitch placement on the head's path (robot-internal): docs/robot.md "Rigid hitch".
+#pragma once
+
+#include "centibug/robot.h"
+
+namespace centibug::robot_detail {
+
+/// Arc length [m] of the point of `path` behind arc `arc` whose straight distance from the
+/// point at `arc` first reaches `chord` [m] > 0, walking back along the path: where a
+/// follower's centre sits when its predecessor's centre is at `arc`. 0 (the path's start)
+/// if the path behind is too short (a validated chain never asks for that).
+double ChordBack(const Path& path, double arc, double chord);
+
+/// The same walking forward: arc [m] of the first point ahead of `arc` at a straight distance
+/// of `chord`, or the path's length if there is none.
+double ChordForward(const Path& path, double arc, double chord);
+
+}  // namespace centibug::robot_detail

@@ -90,7 +90,7 @@ centibug_module(centibug_yaml SOURCES yaml/strict_yaml.cc)
 target_link_libraries(centibug_yaml PUBLIC centibug_core yaml-cpp)
 centibug_module(centibug_world SOURCES
   world/movingai_map.cc world/occupancy_grid.cc world/pgm_image.cc world/ray_filter.cc
-  world/ros_map.cc world/static_index.cc world/text_input.cc world/world.cc)
+  world/ros_map.cc world/static_index.cc world/swept_contact.cc world/text_input.cc world/world.cc)
 target_link_libraries(centibug_world PUBLIC centibug_core PRIVATE centibug_yaml yaml-cpp)
 centibug_module(centibug_motion SOURCES
   motion/bounce.cc motion/constant_velocity.cc motion/crowd.cc motion/eth_tracks.cc

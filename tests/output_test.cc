@@ -30,6 +30,9 @@ class LinearMotion : public ObstacleMotion {
   std::optional<Pose2> PoseAt(double t) const override {
     return Pose2{start_ + velocity_ * t, 0.0};
   }
+  void AppendPieces(double t0, double t1, std::vector<MotionPiece>* out) const override {
+    out->push_back(MotionPiece{t0, t1, true, *PoseAt(t0), velocity_, 0.0, 0.0});
+  }
   double MaxSpeed() const override { return Norm(velocity_); }
   std::string Name() const override { return "linear"; }
 

@@ -1,6 +1,7 @@
 // The World's spatial index must give exactly the answers of a test of every shape.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -65,6 +66,9 @@ class Drift : public ObstacleMotion {
  public:
   std::optional<Pose2> PoseAt(double t) const override {
     return Pose2{{25.0 + 0.5 * t, 25.0 + 0.2 * t}, 0.3 * t};
+  }
+  void AppendPieces(double t0, double t1, std::vector<MotionPiece>* out) const override {
+    out->push_back(MotionPiece{t0, t1, true, *PoseAt(t0), {0.5, 0.2}, 0.3, 0.0});
   }
   double MaxSpeed() const override { return 1.0; }
   std::string Name() const override { return "drift"; }
@@ -141,19 +145,26 @@ TEST_P(SpatialIndexTest, OverlapContainmentAndClearanceEqualBruteForce) {
     ASSERT_EQ(w.world.StaticClearance(robot, cap), BruteClearance(w.shapes, robot, cap))
         << "query " << k;
 
-    // Continuous collision: a hit exactly when some shape meets the swept hull.
-    const Polygon moved = TransformPolygon(
-        MakeRectangle(Pose2{}, 0.3, 0.2),
-        Pose2{pose.position + UnitFromAngle(pose.heading) * 0.4, pose.heading + 0.05});
-    const Polygon start = TransformPolygon(MakeRectangle(Pose2{}, 0.3, 0.2), pose);
-    bool expected_swept = false;
-    for (const Shape& shape : w.shapes) {
-      expected_swept = expected_swept || SweptConvexOverlaps(start, moved, shape);
+    // Continuous collision: a hit exactly when some shape, alone in a world, is hit (shapes
+    // whose boxes are far from the sweep cannot be), and the one reported is among them.
+    const Polygon rake = MakeRectangle(Pose2{}, 0.3, 0.2);
+    const Pose2 moved{pose.position + UnitFromAngle(pose.heading) * 0.4, pose.heading + 0.05};
+    const Aabb near_sweep = Expanded(Union(BoundsOf(TransformPolygon(rake, pose)),
+                                           BoundsOf(TransformPolygon(rake, moved))),
+                                     0.1);
+    std::vector<std::size_t> hit_alone;
+    for (std::size_t i = 0; i < w.shapes.size(); ++i) {
+      if (!Overlaps(near_sweep, BoundsOf(w.shapes[i]))) continue;
+      World alone;
+      alone.AddStatic(w.shapes[i]);
+      if (alone.SweptHit(rake, pose, moved, 0.0, 0.05)) hit_alone.push_back(i);
     }
-    const std::optional<int> swept = w.world.SweptHit(start, moved, 0.0, 0.05);
-    ASSERT_EQ(swept.has_value(), expected_swept) << "query " << k;
+    const std::optional<int> swept = w.world.SweptHit(rake, pose, moved, 0.0, 0.05);
+    ASSERT_EQ(swept.has_value(), !hit_alone.empty()) << "query " << k;
     if (swept) {
-      ASSERT_TRUE(SweptConvexOverlaps(start, moved, w.shapes[static_cast<std::size_t>(*swept)]));
+      ASSERT_NE(std::find(hit_alone.begin(), hit_alone.end(), static_cast<std::size_t>(*swept)),
+                hit_alone.end())
+          << "query " << k;
     }
   }
   EXPECT_GT(overlapping, 50);

@@ -46,6 +46,13 @@ class ConstantVelocity : public ObstacleMotion {
     if (t < t_begin_ || t > t_end_) return std::nullopt;
     return Pose2{start_ + velocity_ * t, 0.0};
   }
+  void AppendPieces(double t0, double t1, std::vector<MotionPiece>* out) const override {
+    const double lo = std::max(t0, t_begin_);
+    const double hi = std::min(t1, t_end_);
+    if (t0 < lo) out->push_back(MotionPiece{t0, lo, false, {}, {}, 0.0, 0.0});
+    if (lo <= hi) out->push_back(MotionPiece{lo, hi, true, *PoseAt(lo), velocity_, 0.0, 0.0});
+    if (hi < t1) out->push_back(MotionPiece{std::max(hi, t0), t1, false, {}, {}, 0.0, 0.0});
+  }
   double MaxSpeed() const override { return Norm(velocity_); }
   std::string Name() const override { return "constant_velocity"; }
 
@@ -56,20 +63,27 @@ class ConstantVelocity : public ObstacleMotion {
   double t_end_;
 };
 
-// Orbit of radius `radius` about the origin, angle = omega * t, test only.
-class Orbit : public ObstacleMotion {
+// A frame turning in place about the origin, heading = omega * t, test only: a shape set off
+// from the origin by r goes round the circle of radius r.
+class Spin : public ObstacleMotion {
  public:
-  Orbit(double radius, double omega) : radius_(radius), omega_(omega) {}
-  std::optional<Pose2> PoseAt(double t) const override {
-    return Pose2{radius_ * UnitFromAngle(omega_ * t), 0.0};
+  explicit Spin(double omega) : omega_(omega) {}
+  std::optional<Pose2> PoseAt(double t) const override { return Pose2{{0.0, 0.0}, omega_ * t}; }
+  void AppendPieces(double t0, double t1, std::vector<MotionPiece>* out) const override {
+    out->push_back(MotionPiece{t0, t1, true, *PoseAt(t0), {}, omega_, 0.0});
   }
-  double MaxSpeed() const override { return std::abs(radius_ * omega_); }
-  std::string Name() const override { return "orbit"; }
+  double MaxSpeed() const override { return 0.0; }
+  std::string Name() const override { return "spin"; }
 
  private:
-  double radius_;
   double omega_;
 };
+
+// A square of side `side` (its own frame) swept from `from` to `to` without turning.
+std::optional<int> SweptSquare(const World& world, double side, Vec2 from, Vec2 to, double t0,
+                               double t1) {
+  return world.SweptHit(Square({0.0, 0.0}, side), Pose2{from, 0.0}, Pose2{to, 0.0}, t0, t1);
+}
 
 TEST(OccupancyGridTest, CellLayoutHasRowZeroAtTheTop) {
   // 3 columns, 2 rows; only the top-right cell is occupied.
@@ -263,11 +277,11 @@ TEST(OccupancyGridTest, SweptTestCatchesAOneCellThinWall) {
 
   World world;
   world.AddGrid(grid);
-  const std::optional<int> id = world.SweptHit(from, to, 0.0, 1.0);
+  const std::optional<int> id = SweptSquare(world, 0.05, {1.5, 0.05}, {2.5, 0.05}, 0.0, 1.0);
   ASSERT_TRUE(id.has_value());
   EXPECT_EQ(*id, -1);
   EXPECT_FALSE(world.IsMovingId(*id));
-  EXPECT_FALSE(world.SweptHit(from, Square({1.8, 0.05}, 0.05), 0.0, 1.0).has_value());
+  EXPECT_FALSE(SweptSquare(world, 0.05, {1.5, 0.05}, {1.8, 0.05}, 0.0, 1.0).has_value());
 }
 
 TEST(WorldTest, IdsAreSharedAndObstaclesAreListedStaticFirst) {
@@ -355,15 +369,13 @@ TEST(WorldTest, SweptHitReportsTheFirstStaticObstacleOnTheWay) {
   const int far = world.AddStatic(Square({3.0, 0.0}, 0.02));   // thin post at x = 3
   const int near = world.AddStatic(Square({2.0, 0.0}, 0.02));  // thin post at x = 2
   world.AddStatic(Circle{{0.0, 5.0}, 0.5});                    // off the path
-  const Polygon from = Square({0.0, 0.0}, 0.2);
-  const Polygon to = Square({4.0, 0.0}, 0.2);
-  const std::optional<int> hit = world.SweptHit(from, to, 0.0, 1.0);
+  const std::optional<int> hit = SweptSquare(world, 0.2, {0.0, 0.0}, {4.0, 0.0}, 0.0, 1.0);
   ASSERT_TRUE(hit.has_value());
   EXPECT_EQ(*hit, near);
-  const std::optional<int> back = world.SweptHit(to, from, 0.0, 1.0);
+  const std::optional<int> back = SweptSquare(world, 0.2, {4.0, 0.0}, {0.0, 0.0}, 0.0, 1.0);
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(*back, far);
-  EXPECT_FALSE(world.SweptHit(from, Square({1.5, 0.0}, 0.2), 0.0, 1.0).has_value());
+  EXPECT_FALSE(SweptSquare(world, 0.2, {0.0, 0.0}, {1.5, 0.0}, 0.0, 1.0).has_value());
 }
 
 TEST(WorldTest, SweptHitCatchesAMovingObstacleCrossingBetweenSamples) {
@@ -375,21 +387,19 @@ TEST(WorldTest, SweptHitCatchesAMovingObstacleCrossingBetweenSamples) {
   const Polygon robot = Square({0.0, 0.0}, 0.2);
   ASSERT_FALSE(world.Overlaps(robot, 0.0));
   ASSERT_FALSE(world.Overlaps(robot, 1.0));
-  const std::optional<int> hit = world.SweptHit(robot, robot, 0.0, 1.0);
+  const std::optional<int> hit = SweptSquare(world, 0.2, {0.0, 0.0}, {0.0, 0.0}, 0.0, 1.0);
   ASSERT_TRUE(hit.has_value());
   EXPECT_EQ(*hit, disc);
   EXPECT_TRUE(world.IsMovingId(*hit));
   // Over a window before it arrives there is no contact.
-  EXPECT_FALSE(world.SweptHit(robot, robot, 0.0, 0.3).has_value());
+  EXPECT_FALSE(SweptSquare(world, 0.2, {0.0, 0.0}, {0.0, 0.0}, 0.0, 0.3).has_value());
 
   // Robot and obstacle both moving: the robot drives +x, the disc comes down the line x = 1
   // and reaches y = 0 at t = 0.5, when the robot is at x = 1.
   World crossing;
   const int id = crossing.AddMoving(
       Circle{{0.0, 0.0}, 0.1}, std::make_shared<ConstantVelocity>(Vec2{1.0, 1.0}, Vec2{0.0, -2.0}));
-  const Polygon from = Square({0.0, 0.0}, 0.2);
-  const Polygon to = Square({2.0, 0.0}, 0.2);
-  const std::optional<int> crossed = crossing.SweptHit(from, to, 0.0, 1.0);
+  const std::optional<int> crossed = SweptSquare(crossing, 0.2, {0.0, 0.0}, {2.0, 0.0}, 0.0, 1.0);
   ASSERT_TRUE(crossed.has_value());
   EXPECT_EQ(*crossed, id);
   // The same robot path with the disc arriving a step later is clear, even though the
@@ -397,25 +407,24 @@ TEST(WorldTest, SweptHitCatchesAMovingObstacleCrossingBetweenSamples) {
   World late;
   late.AddMoving(Circle{{0.0, 0.0}, 0.1},
                  std::make_shared<ConstantVelocity>(Vec2{1.0, 3.0}, Vec2{0.0, -2.0}));
-  EXPECT_FALSE(late.SweptHit(from, to, 0.0, 1.0).has_value());
+  EXPECT_FALSE(SweptSquare(late, 0.2, {0.0, 0.0}, {2.0, 0.0}, 0.0, 1.0).has_value());
 }
 
 TEST(WorldTest, SweptHitFollowsCurvedObstacleMotionWithinAStep) {
   // A disc goes half way round the unit circle in one step, through (0, 1) at t = 0.5.
   // Its start and end placements are (1, 0) and (-1, 0): the chord between them is a bad
-  // stand-in for the arc, so the test needs the sub-sampled relative motion.
+  // stand-in for the arc, so the test needs the motion in the obstacle's turning frame.
   World world;
-  const int disc = world.AddMoving(Circle{{0.0, 0.0}, 0.1}, std::make_shared<Orbit>(1.0, kPi));
+  const int disc = world.AddMoving(Circle{{1.0, 0.0}, 0.1}, std::make_shared<Spin>(kPi));
   const Polygon on_arc = Square({0.0, 1.0}, 0.2);
   ASSERT_FALSE(world.Overlaps(on_arc, 0.0));
   ASSERT_FALSE(world.Overlaps(on_arc, 1.0));
   ASSERT_TRUE(world.Overlaps(on_arc, 0.5));
-  const std::optional<int> hit = world.SweptHit(on_arc, on_arc, 0.0, 1.0);
+  const std::optional<int> hit = SweptSquare(world, 0.2, {0.0, 1.0}, {0.0, 1.0}, 0.0, 1.0);
   ASSERT_TRUE(hit.has_value());
   EXPECT_EQ(*hit, disc);
   // At the centre the chord would pass right through the robot, the arc never comes near.
-  EXPECT_FALSE(
-      world.SweptHit(Square({0.0, 0.0}, 0.2), Square({0.0, 0.0}, 0.2), 0.0, 1.0).has_value());
+  EXPECT_FALSE(SweptSquare(world, 0.2, {0.0, 0.0}, {0.0, 0.0}, 0.0, 1.0).has_value());
 }
 
 }  // namespace

@@ -85,9 +85,17 @@ class World {
   double StaticClearance(const Polygon& polygon, double max_distance) const;
   double MovingClearance(const Polygon& polygon, double t, double max_distance) const;
 
-  /// Continuous collision of a convex polygon moving from `from` (at t0) to `to` (at t1).
-  /// Returns the id of the first obstacle hit (grids report -1 - grid index), or nullopt.
-  std::optional<int> SweptHit(const Polygon& from, const Polygon& to, double t0, double t1) const;
+  /// Continuous collision of a rigid convex polygon (`local`, in its own frame, e.g.
+  /// MakeRectangle({}, length, width)) placed at `from` at t0 and at `to` at t1 [s], in
+  /// between moving uniformly: position linear in time, heading turning at a constant rate
+  /// the short way (by WrapAngle(to.heading - from.heading)); t1 <= t0 tests `from` at t0.
+  /// Every obstacle is tested continuously with its true motion (moving ones piece by piece
+  /// of ObstacleMotion::AppendPieces). Returns the id of the obstacle touched first (grids
+  /// report -1 - grid index), or nullopt. Exact to a stated tolerance: nullopt means the
+  /// polygon stayed farther than kGeomEps from every obstacle throughout; a hit means it came
+  /// within kGeomEps + 1e-10 m of that obstacle (docs/architecture.md, "Collision check").
+  std::optional<int> SweptHit(const Polygon& local, const Pose2& from, const Pose2& to, double t0,
+                              double t1) const;
   bool IsMovingId(int id) const;
 
   /// Bounds of every static shape and grid (moving obstacles excluded).

@@ -2,10 +2,12 @@
 // end_time.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "centibug/motion_models.h"
 
@@ -22,6 +24,25 @@ class ConstantVelocity final : public ObstacleMotion {
     double elapsed = std::max(t - start_time_, 0.0);
     if (end_time_) elapsed = std::min(elapsed, *end_time_ - start_time_);
     return Pose2{start_.position + velocity_ * elapsed, start_.heading};
+  }
+
+  // Up to three pieces, cut where the velocity jumps: it sets off at start_time and stops
+  // at end_time.
+  void AppendPieces(double t0, double t1, std::vector<MotionPiece>* out) const override {
+    const double stop = end_time_.value_or(std::numeric_limits<double>::infinity());
+    const auto push = [&](double from, double to) {
+      const double mid = 0.5 * (from + to);
+      const Vec2 velocity = mid > start_time_ && mid < stop ? velocity_ : Vec2{};
+      out->push_back(MotionPiece{from, to, true, *PoseAt(from), velocity, 0.0, 0.0});
+    };
+    double from = t0;
+    for (const double cut : {start_time_, stop}) {
+      if (cut > from && cut < t1) {
+        push(from, cut);
+        from = cut;
+      }
+    }
+    push(from, t1);
   }
 
   double MaxSpeed() const override { return Norm(velocity_); }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +14,8 @@
 
 namespace centibug {
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // One piece of the timeline over [t0, t1): position from `from` to `to` and heading from
 // `heading0` turning by `turn` (both linear in time). A dwell has from == to and turn 0.
@@ -80,6 +83,57 @@ class Waypoints final : public ObstacleMotion {
     const double s = std::clamp((tau - phase->t0) / (phase->t1 - phase->t0), 0.0, 1.0);
     return Pose2{phase->from + (phase->to - phase->from) * s,
                  WrapAngle(phase->heading0 + phase->turn * s)};
+  }
+
+  // One piece per phase (move, dwell or turn, each uniform), looked up as PoseAt looks up
+  // its phase, so the cuts fall where PoseAt changes phase.
+  void AppendPieces(double t0, double t1, std::vector<MotionPiece>* out) const override {
+    const std::size_t first_piece = out->size();
+    double from = t0;
+    if (from < 0.0) {  // waiting at points[0]
+      out->push_back(MotionPiece{from, std::min(t1, 0.0), true, start_, {}, 0.0, 0.0});
+      if (t1 <= 0.0) return;
+      from = 0.0;
+    }
+    for (;;) {
+      if (out->size() - first_piece > static_cast<std::size_t>(kMaxMotionPieces)) {
+        // Many phases within the span: within the farthest waypoint of where it starts.
+        out->resize(first_piece);
+        const Pose2 start = *PoseAt(t0);
+        double slack = 0.0;
+        for (const Phase& phase : phases_) {
+          slack = std::max({slack, Distance(phase.from, start.position),
+                            Distance(phase.to, start.position)});
+        }
+        out->push_back(MotionPiece{t0, t1, true, start, {}, 0.0, slack});
+        return;
+      }
+      const Pose2 pose = *PoseAt(from);
+      double tau = from;
+      if (loop_ && from >= cycle_start_) {
+        tau = cycle_start_ + std::fmod(from - cycle_start_, end_time_ - cycle_start_);
+      } else if (from >= end_time_) {
+        out->push_back(MotionPiece{from, t1, true, pose, {}, 0.0, 0.0});  // stopped at the end
+        return;
+      }
+      const auto phase = std::upper_bound(phases_.begin(), phases_.end(), tau,
+                                          [](double time, const Phase& p) { return time < p.t1; });
+      Vec2 velocity;
+      double turn_rate = 0.0;
+      double remaining = 0.0;  // rounding at the very end of a cycle: PoseAt gives end_
+      if (phase != phases_.end()) {
+        const double duration = phase->t1 - phase->t0;
+        velocity = (phase->to - phase->from) / duration;
+        turn_rate = phase->turn / duration;
+        remaining = phase->t1 - tau;
+      }
+      // At least one representable step, so the walk always advances.
+      const double end =
+          std::min(std::max(from + remaining, std::nextafter(from, kInfinity)), t1);
+      out->push_back(MotionPiece{from, end, true, pose, velocity, turn_rate, 0.0});
+      if (end >= t1) return;
+      from = end;
+    }
   }
 
   double MaxSpeed() const override { return speed_; }

@@ -29,6 +29,11 @@ std::string Describe(double value) {
   return out.str();
 }
 
+// One rake's rectangle in its own frame (centred on its pose), for the swept test.
+Polygon RakeOutline(const ChainDef& chain) {
+  return MakeRectangle(Pose2{}, RakeLength(chain.rake), chain.rake.width);
+}
+
 std::vector<Polygon> RakePolygons(const Chain& chain) {
   std::vector<Polygon> polygons;
   polygons.reserve(static_cast<std::size_t>(chain.size()));
@@ -128,9 +133,10 @@ void Simulator::Reset() {
   trace_.initial_rakes = chain.RakePoses();
 
   // A chain that starts inside an obstacle has collided before anything happened.
+  const Polygon outline = RakeOutline(problem_.chain);
   for (int i = 0; i < chain.size(); ++i) {
-    const Polygon polygon = chain.RakePolygon(i);
-    if (const std::optional<int> id = world_->SweptHit(polygon, polygon, 0.0, 0.0)) {
+    const Pose2 pose = chain.RakePose(i);
+    if (const std::optional<int> id = world_->SweptHit(outline, pose, pose, 0.0, 0.0)) {
       trace_.collisions.push_back({0.0, i, *id, world_->IsMovingId(*id)});
     }
   }
@@ -221,7 +227,7 @@ bool Simulator::Step(Decision decision) {
   // Time from the step count, not by accumulation, so long runs do not drift.
   const double t = s.t;
   const double t_next = static_cast<double>(s.step + 1) * problem_.dt;
-  const std::vector<Polygon> before = RakePolygons(chain);
+  const std::vector<Pose2> before = chain.RakePoses();
   const Pose2 head_before = chain.Head();
   const StepMotion motion = Execute(decision.command, problem_, chain);
   const std::vector<Polygon> after = RakePolygons(chain);
@@ -245,9 +251,11 @@ bool Simulator::Step(Decision decision) {
 
   // A contact is counted when it starts, not again on every step it continues.
   ContactSet now;
+  const Polygon outline = RakeOutline(problem_.chain);
   for (int i = 0; i < chain.size(); ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    if (const std::optional<int> id = world_->SweptHit(before[k], after[k], t, t_next)) {
+    if (const std::optional<int> id =
+            world_->SweptHit(outline, before[k], frame.rakes[k], t, t_next)) {
       now.insert({i, *id});
       if (s.contacts.count({i, *id}) == 0) {
         trace_.collisions.push_back({t_next, i, *id, world_->IsMovingId(*id)});

@@ -14,17 +14,12 @@
 
 #include "world/ray_filter.h"
 #include "world/static_index.h"
+#include "world/swept_contact.h"
 
 namespace centibug {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Bisection steps when locating the first contact inside one step (2^-24 of the step).
-constexpr int kContactBisections = 24;
-// Upper bound on sub-intervals per moving obstacle and step, so a huge MaxSpeed or a
-// degenerate robot polygon cannot stall the simulator.
-constexpr int kMaxSubIntervals = 1024;
 
 // Whether the ray (within [0, max_range]) meets the box, grazing included.
 bool RayHitsBox(const Ray& ray, const Aabb& box) {
@@ -49,53 +44,6 @@ bool ShapeContainsPoint(const Shape& shape, Vec2 p) {
   return PointInPolygon(p, std::get<Polygon>(shape));
 }
 
-bool SameVertexCount(const Polygon& a, const Polygon& b) {
-  return a.vertices.size() == b.vertices.size();
-}
-
-// Vertex-wise linear interpolation; callers check SameVertexCount first.
-Polygon Lerp(const Polygon& a, const Polygon& b, double s) {
-  Polygon out;
-  out.vertices.reserve(a.vertices.size());
-  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
-    out.vertices.push_back(a.vertices[i] + (b.vertices[i] - a.vertices[i]) * s);
-  }
-  return out;
-}
-
-// Maps a world polygon into the local frame of `pose` (inverse of TransformPolygon).
-Polygon ToLocal(const Polygon& world, const Pose2& pose) {
-  Polygon out;
-  out.vertices.reserve(world.vertices.size());
-  for (const Vec2& v : world.vertices) {
-    out.vertices.push_back(Rotated(v - pose.position, -pose.heading));
-  }
-  return out;
-}
-
-// Smallest s in [lo, hi] (to bisection accuracy) for which hit(s) holds, given hit(hi).
-// `hit(s)` must mean "contact somewhere in [lo, s]", which is monotone in s.
-template <typename HitUpTo>
-double FirstContact(double lo, double hi, const HitUpTo& hit) {
-  if (hit(lo)) return lo;
-  for (int i = 0; i < kContactBisections; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (hit(mid)) {
-      hi = mid;
-    } else {
-      lo = mid;
-    }
-  }
-  return hi;
-}
-
-// Smallest side of the polygon's bounding box; the sub-interval length is tied to it.
-double SmallestExtent(const Polygon& polygon) {
-  if (polygon.vertices.empty()) return 0.0;
-  const Aabb box = BoundsOf(polygon);
-  return std::min(box.max.x - box.min.x, box.max.y - box.min.y);
-}
-
 // Farthest point of a local shape from its frame origin: bounds the shape under any rotation.
 double ReachFromOrigin(const Shape& local) {
   if (const auto* circle = std::get_if<Circle>(&local)) {
@@ -106,17 +54,17 @@ double ReachFromOrigin(const Shape& local) {
   return reach;
 }
 
-// Cheap rejection before sub-sampling: during [t0, t1] the obstacle's frame origin stays
-// within `travel` [m] (MaxSpeed * duration) of where it is at one end of the step, and the
-// shape within its reach of that origin under any rotation.
-bool FarApart(const Shape& local_shape, const ObstacleMotion& motion, const Aabb& swept_box,
-              double t0, double t1, double travel) {
-  std::optional<Pose2> pose = motion.PoseAt(t0);
-  if (!pose) pose = motion.PoseAt(t1);
-  if (!pose) return false;  // absent at both ends: leave it to the full test
-  const double margin = travel + ReachFromOrigin(local_shape);
-  const Aabb reach = Expanded(Aabb{pose->position, pose->position}, margin);
-  return !BoxesTouch(swept_box, reach);
+// Whether the shape comes within margin (+ kGeomEps) of the convex hull; margin 0 is the
+// overlap test itself (touching within kGeomEps).
+bool ShapeWithin(const Shape& shape, const Polygon& hull, double margin) {
+  if (!(margin > 0.0)) return ShapeOverlapsPolygon(shape, hull);
+  return DistanceShapePolygon(shape, hull) <= margin + kGeomEps;
+}
+
+bool GridWithin(const OccupancyGrid& grid, const Polygon& hull, double margin) {
+  if (!(margin > 0.0)) return grid.Overlaps(hull);
+  const double reach = margin + kGeomEps;
+  return grid.Distance(hull, 2.0 * reach) <= reach;
 }
 
 // Candidate lists reused across queries on this thread (queries never nest).
@@ -125,10 +73,10 @@ std::vector<int>& Scratch() {
   return scratch;
 }
 
-// Runs of sub-intervals still to look at in SweptHit (reused, as Scratch).
-std::vector<std::pair<int, int>>& PieceRuns() {
-  thread_local std::vector<std::pair<int, int>> runs;
-  return runs;
+// Motion pieces of one moving obstacle over one SweptHit (reused, as Scratch).
+std::vector<MotionPiece>& Pieces() {
+  thread_local std::vector<MotionPiece> pieces;
+  return pieces;
 }
 
 // A candidate must beat the best hit by more than rounding to matter; cells entered beyond
@@ -519,118 +467,81 @@ double World::Clearance(const Polygon& polygon, double t, double max_distance) c
   return MovingClearance(polygon, t, std::min(static_clearance, max_distance));
 }
 
-std::optional<int> World::SweptHit(const Polygon& from, const Polygon& to, double t0,
-                                   double t1) const {
-  if (from.vertices.empty() || to.vertices.empty()) return std::nullopt;
-  const bool can_lerp = SameVertexCount(from, to);
-  // Robot polygon at step fraction s; without matching vertices the hull of both
-  // placements stands in for every intermediate one (conservative).
-  Polygon both;
-  if (!can_lerp) {
-    std::vector<Vec2> points = from.vertices;
-    points.insert(points.end(), to.vertices.begin(), to.vertices.end());
-    both = ConvexHull(std::move(points));
-  }
-  const auto robot_at = [&](double s) { return can_lerp ? Lerp(from, to, s) : both; };
+std::optional<int> World::SweptHit(const Polygon& local, const Pose2& from, const Pose2& to,
+                                   double t0, double t1) const {
+  if (local.vertices.empty()) return std::nullopt;
+  using internal::FirstContact;
+  using internal::RelativeSweep;
+  using internal::UniformPose;
+  t1 = std::max(t1, t0);
+  const UniformPose robot = internal::UniformBetween(from, to, t0, t1);
+  // Static shapes and grids: the robot seen from the world frame.
+  const RelativeSweep sweep(local, robot, UniformPose{t0, Pose2{}, {}, 0.0});
+  const Polygon hull = internal::HullOfBoth(sweep.At(t0), sweep.At(t1));
+  const double bulge = sweep.Bulge(t0, t1);
+  const Aabb swept_box = Expanded(BoundsOf(hull), bulge);
 
-  // The obstacle with the earliest contact (as a fraction of the step) wins; ties go to
-  // the one tested first (static, then grids, then moving), so the result is deterministic.
+  // The obstacle with the earliest contact wins; ties go to the one tested first (static,
+  // then grids, then moving), so the result is deterministic.
   std::optional<int> hit_id;
-  double hit_fraction = kInf;
-  const auto record = [&](int id, double fraction) {
-    if (fraction < hit_fraction) {
-      hit_fraction = fraction;
+  double hit_time = kInf;
+  const auto record = [&](int id, std::optional<double> time) {
+    if (time && *time < hit_time) {
+      hit_time = *time;
       hit_id = id;
     }
   };
 
-  const Aabb swept_box = Union(BoundsOf(from), BoundsOf(to));
   std::vector<int>& candidates = Scratch();
   Index().index.Candidates(Expanded(swept_box, kGeomEps), &candidates);
   for (const int c : candidates) {  // ascending, as a scan of every shape would test them
     const std::size_t i = static_cast<std::size_t>(c);
     if (!BoxesTouch(swept_box, static_bounds_[i])) continue;
     const Shape& shape = static_shapes_[i];
-    if (!SweptConvexOverlaps(from, to, shape)) continue;
+    const auto within = [&](const Polygon& h, double margin) { return ShapeWithin(shape, h, margin); };
+    if (!within(hull, bulge)) continue;
     record(static_ids_[i],
-           can_lerp ? FirstContact(
-                          0.0, 1.0,
-                          [&](double s) { return SweptConvexOverlaps(from, robot_at(s), shape); })
-                    : 0.0);
+           FirstContact(sweep, t0, t1, hit_time,
+                        [&](const Polygon& p) { return ShapeOverlapsPolygon(shape, p); }, within));
   }
   for (std::size_t g = 0; g < grids_.size(); ++g) {
     const OccupancyGrid& grid = grids_[g];
-    if (!grid.SweptOverlaps(from, to)) continue;
+    const auto within = [&](const Polygon& h, double margin) { return GridWithin(grid, h, margin); };
+    if (!within(hull, bulge)) continue;
     record(-1 - static_cast<int>(g),
-           can_lerp ? FirstContact(0.0, 1.0,
-                                   [&](double s) { return grid.SweptOverlaps(from, robot_at(s)); })
-                    : 0.0);
+           FirstContact(sweep, t0, t1, hit_time,
+                        [&](const Polygon& p) { return grid.Overlaps(p); }, within));
   }
 
-  // Moving obstacles: in the obstacle's own frame the obstacle is still and the robot makes
-  // the relative motion, so the static hull test applies per sub-interval. Sub-intervals
-  // are short enough that the obstacle moves at most a quarter of the robot's smallest
-  // extent in each, which keeps the linear relative motion a good approximation.
-  const double duration = std::max(t1 - t0, 0.0);
-  const double extent = std::max(SmallestExtent(from), kGeomEps);
+  // Moving obstacles, one motion piece at a time: within a piece the obstacle moves
+  // uniformly, so in its frame the robot makes a smooth rigid motion and the same exact test
+  // applies; a jump of heading or velocity falls between two pieces.
+  std::vector<MotionPiece>& pieces = Pieces();
   for (const Moving& m : moving_) {
-    const double travel = m.motion->MaxSpeed() * duration;
-    int pieces = 1;
-    if (std::isfinite(travel) && travel > 0.0) {
-      pieces = static_cast<int>(
-          std::min(std::ceil(travel / (0.25 * extent)), static_cast<double>(kMaxSubIntervals)));
-    } else if (!std::isfinite(travel)) {
-      pieces = kMaxSubIntervals;
-    }
-    pieces = std::max(pieces, 1);
-
-    const auto time_at = [&](double s) { return t0 + (t1 - t0) * s; };
-    // Robot polygon at fraction s in the obstacle's frame at that time, or nullopt when the
-    // obstacle is absent then.
-    const auto relative_at = [&](double s) -> std::optional<Polygon> {
-      const std::optional<Pose2> pose = m.motion->PoseAt(time_at(s));
-      if (!pose) return std::nullopt;
-      return ToLocal(robot_at(s), *pose);
-    };
-    // Contact during [sa, sb], the obstacle present at either end.
-    const auto hits_over = [&](double sa, double sb) {
-      const std::optional<Polygon> a = relative_at(sa);
-      const std::optional<Polygon> b = relative_at(sb);
-      if (a && b) return SweptConvexOverlaps(*a, *b, m.local_shape);
-      if (a) return ShapeOverlapsPolygon(m.local_shape, *a);
-      if (b) return ShapeOverlapsPolygon(m.local_shape, *b);
-      return false;
-    };
-    // Pieces in time order, skipping runs of them at once: over pieces [lo, hi) the obstacle
-    // stays within its reach bound of where it is at lo, so if that bound misses the rake's
-    // swept box no piece of the run can hit (each piece's own bound lies inside). An
-    // obstacle racing along a long chain is near few rakes at any moment, and the exact
-    // relative hull test is many times dearer than the bound.
-    std::vector<std::pair<int, int>>& runs = PieceRuns();
-    runs.assign(1, {0, pieces});
-    while (!runs.empty()) {
-      const auto [lo, hi] = runs.back();
-      runs.pop_back();
-      const double sa = static_cast<double>(lo) / pieces;
-      if (sa >= hit_fraction) break;  // cannot beat the earliest contact found so far
-      const double sb = static_cast<double>(hi) / pieces;
-      // The first run is the whole step, with exactly the step's travel.
-      const double run_travel =
-          hi - lo == pieces ? travel : travel * static_cast<double>(hi - lo) / pieces;
-      if (std::isfinite(run_travel) &&
-          FarApart(m.local_shape, *m.motion, swept_box, time_at(sa),
-                   hi == pieces ? t1 : time_at(sb), run_travel)) {
-        continue;
-      }
-      if (hi - lo > 1) {
-        const int mid = lo + (hi - lo) / 2;
-        runs.push_back({mid, hi});  // the later half after the earlier one
-        runs.push_back({lo, mid});
-        continue;
-      }
-      if (!hits_over(sa, sb)) continue;
-      record(m.id, FirstContact(sa, sb, [&](double s) { return hits_over(sa, s); }));
-      break;
+    pieces.clear();
+    m.motion->AppendPieces(t0, t1, &pieces);
+    const double reach = ReachFromOrigin(m.local_shape);
+    for (const MotionPiece& piece : pieces) {
+      if (piece.t0 >= hit_time) break;  // cannot beat the earliest contact found so far
+      if (!piece.present) continue;
+      const UniformPose frame{piece.t0, piece.start, piece.velocity, piece.turn_rate};
+      // Cheap rejection: the obstacle stays within its reach of its origin, which runs along
+      // a segment during the piece.
+      const Vec2 o0 = piece.start.position;
+      const Vec2 o1 = frame.At(piece.t1).position;
+      const Aabb around = Expanded(Aabb{{std::min(o0.x, o1.x), std::min(o0.y, o1.y)},
+                                        {std::max(o0.x, o1.x), std::max(o0.y, o1.y)}},
+                                   reach + piece.slack);
+      if (!BoxesTouch(swept_box, around)) continue;
+      // An envelope piece stands for the obstacle anywhere within slack of its origin.
+      const Shape envelope = Circle{{0.0, 0.0}, reach + piece.slack};
+      const Shape& shape = piece.slack > 0.0 ? envelope : m.local_shape;
+      const RelativeSweep relative(local, robot, frame);
+      record(m.id,
+             FirstContact(
+                 relative, piece.t0, piece.t1, hit_time,
+                 [&](const Polygon& p) { return ShapeOverlapsPolygon(shape, p); },
+                 [&](const Polygon& h, double margin) { return ShapeWithin(shape, h, margin); }));
     }
   }
   return hit_id;

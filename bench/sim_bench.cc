@@ -384,8 +384,21 @@ void BM_WholeRun_AllCanonical(benchmark::State& state) {
 }
 BENCHMARK(BM_WholeRun_AllCanonical)->Unit(benchmark::kMillisecond);
 
+// The shipped scenes with moving obstacles (no golden hashes), where World::SweptHit's
+// moving-obstacle test runs every step; crowd_eth needs the data folder's ETH tracks.
+const std::vector<std::string>& MovingScenes() {
+  static const std::vector<std::string> scenes = {
+      "figure12",       "moving_cross", "moving_head_on",      "moving_overtake",
+      "moving_several", "moving_tail",  "moving_stop_turn_go", "crowd_eth"};
+  return scenes;
+}
+
 void RegisterWholeRuns() {
   for (const std::string& scene : CanonicalScenes()) {
+    benchmark::RegisterBenchmark(("BM_WholeRun/" + scene).c_str(), WholeRun, scene)
+        ->Unit(benchmark::kMillisecond);
+  }
+  for (const std::string& scene : MovingScenes()) {
     benchmark::RegisterBenchmark(("BM_WholeRun/" + scene).c_str(), WholeRun, scene)
         ->Unit(benchmark::kMillisecond);
   }

@@ -9,11 +9,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "centibug/geometry.h"
@@ -62,6 +64,27 @@ std::vector<StepGaps> SampledGaps(const ScenarioDef& scenario, const World& worl
   for (const MovingObstacleDef& m : scenario.moving) {
     obstacle_speed = std::max(obstacle_speed, m.motion->MaxSpeed());
   }
+  // Fastest a point of an obstacle moves by turning (waypoint turns) [m/s].
+  const auto turning_speed = [&](double t0, double t1) {
+    double fastest = 0.0;
+    std::vector<MotionPiece> pieces;
+    for (const MovingObstacleDef& m : scenario.moving) {
+      pieces.clear();
+      m.motion->AppendPieces(t0, t1, &pieces);
+      double reach = 0.0;
+      if (const auto* circle = std::get_if<Circle>(&m.local_shape)) {
+        reach = Norm(circle->center) + circle->radius;
+      } else {
+        for (const Vec2& v : std::get<Polygon>(m.local_shape).vertices) {
+          reach = std::max(reach, Norm(v));
+        }
+      }
+      for (const MotionPiece& piece : pieces) {
+        fastest = std::max(fastest, std::abs(piece.turn_rate) * reach);
+      }
+    }
+    return fastest;
+  };
   std::vector<StepGaps> steps;
   std::vector<Pose2> before = trace.initial_rakes;
   double t_before = 0.0;
@@ -76,10 +99,9 @@ std::vector<StepGaps> SampledGaps(const ScenarioDef& scenario, const World& worl
                                          std::abs(WrapAngle(b.heading - a.heading)) * rake_reach) /
                                             dt);
     }
-    // Obstacles here only translate (bounce, track, crowd; their heading jumps change
-    // nothing for a centred disc or box turning round, and the box track is checked on
-    // either side of its jumps by the samples).
-    const double travel = (rake_speed + obstacle_speed) * dt;
+    // Within a motion piece an obstacle point moves at most at its speed plus its turn; at a
+    // heading jump (bounce, track) the samples see either side of it.
+    const double travel = (rake_speed + obstacle_speed + turning_speed(t_before, frame.time)) * dt;
     step.slack = travel / kSamplesPerStep / 2.0;
     // Pairs that cannot come within 0.2 m during the step keep their distance at an end of
     // it (whichever end the obstacle is present at); the others are sampled.
@@ -280,6 +302,28 @@ TEST(SweptTest, Figure12WithCsbHasNoFalseCollision) {
   // The sampled truth: if nothing was reported, nothing touched.
   if (trace.collisions.empty()) {
     EXPECT_GT(true_min, 0.0);
+  }
+}
+
+LoadOptions DataOptions() {
+  LoadOptions options;
+  if (const char* data = std::getenv("CENTIBUG_DATA")) options.data_dir = data;
+  return options;
+}
+
+// The shipped scenes with moving obstacles, every planner: each collision charged is real.
+TEST(SweptTest, EveryCollisionInTheShippedMovingScenesIsReal) {
+  for (const std::string scene :
+       {"figure12", "moving_cross", "moving_head_on", "moving_overtake", "moving_several",
+        "moving_tail", "moving_stop_turn_go", "crowd_eth"}) {
+    for (const PlannerInfo& info : PlannerRegistry()) {
+      ScenarioDef scenario = LoadScenario(kScenarios + scene + ".yaml", DataOptions());
+      scenario.planner.type = info.name;
+      scenario.planner.params = ResolveParams(info, {});
+      const World world = BuildWorld(scenario);
+      const Trace trace = RunScenario(scenario, world);
+      ExpectCollisionsAreReal(scenario, world, trace, scene + " x " + info.name);
+    }
   }
 }
 

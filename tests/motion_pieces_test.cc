@@ -25,8 +25,8 @@ std::vector<NamedMotion> Models() {
   return {
       {"constant", ConstantVelocityMotion(Pose2{{1.0, 2.0}, 0.4}, {0.3, -0.1}, 1.0, 3.0)},
       {"constant_open", ConstantVelocityMotion(Pose2{{0.0, 0.0}, 0.0}, {0.5, 0.0})},
-      {"waypoints", WaypointMotion({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}}, 0.5, {0.5, 0.2, 0.3},
-                                   2.0, false)},
+      {"waypoints",
+       WaypointMotion({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}}, 0.5, {0.5, 0.2, 0.3}, 2.0, false)},
       {"waypoints_loop",
        WaypointMotion({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}, 0.7, {}, 1.5, true)},
       {"bounce", BounceMotion({0.0, 0.0}, {1.0, 0.5}, 0.8)},
@@ -41,7 +41,8 @@ std::vector<NamedMotion> Models() {
 // Pose of the uniform motion of `piece` at t.
 Pose2 Evaluate(const MotionPiece& piece, double t) {
   const double dt = t - piece.t0;
-  return Pose2{piece.start.position + piece.velocity * dt, piece.start.heading + piece.turn_rate * dt};
+  return Pose2{piece.start.position + piece.velocity * dt,
+               piece.start.heading + piece.turn_rate * dt};
 }
 
 void ExpectCovers(const std::vector<MotionPiece>& pieces, double t0, double t1,
@@ -65,7 +66,8 @@ TEST(MotionPieces, CoverTheSpanAndAgreeWithPoseAtInside) {
       const double t1 = k % 10 == 0 ? t0 : t0 + rng.Uniform(0.0, k % 3 == 0 ? 3.0 : 0.1);
       std::vector<MotionPiece> pieces;
       m.motion->AppendPieces(t0, t1, &pieces);
-      const std::string label = m.name + " [" + std::to_string(t0) + ", " + std::to_string(t1) + "]";
+      const std::string label =
+          m.name + " [" + std::to_string(t0) + ", " + std::to_string(t1) + "]";
       ExpectCovers(pieces, t0, t1, label);
       for (const MotionPiece& piece : pieces) {
         EXPECT_EQ(piece.slack, 0.0) << label;

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <string>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "centibug/geometry.h"
@@ -149,9 +149,9 @@ TEST_P(SpatialIndexTest, OverlapContainmentAndClearanceEqualBruteForce) {
     // whose boxes are far from the sweep cannot be), and the one reported is among them.
     const Polygon rake = MakeRectangle(Pose2{}, 0.3, 0.2);
     const Pose2 moved{pose.position + UnitFromAngle(pose.heading) * 0.4, pose.heading + 0.05};
-    const Aabb near_sweep = Expanded(Union(BoundsOf(TransformPolygon(rake, pose)),
-                                           BoundsOf(TransformPolygon(rake, moved))),
-                                     0.1);
+    const Aabb near_sweep = Expanded(
+        Union(BoundsOf(TransformPolygon(rake, pose)), BoundsOf(TransformPolygon(rake, moved))),
+        0.1);
     std::vector<std::size_t> hit_alone;
     for (std::size_t i = 0; i < w.shapes.size(); ++i) {
       if (!Overlaps(near_sweep, BoundsOf(w.shapes[i]))) continue;

@@ -58,8 +58,8 @@ struct StepGaps {
 std::vector<StepGaps> SampledGaps(const ScenarioDef& scenario, const World& world,
                                   const Trace& trace) {
   const Polygon outline = RakeOutline(scenario.robot);
-  const double rake_reach = 0.5 * std::hypot(RakeLength(scenario.robot.rake),
-                                             scenario.robot.rake.width);
+  const double rake_reach =
+      0.5 * std::hypot(RakeLength(scenario.robot.rake), scenario.robot.rake.width);
   double obstacle_speed = 0.0;
   for (const MovingObstacleDef& m : scenario.moving) {
     obstacle_speed = std::max(obstacle_speed, m.motion->MaxSpeed());
@@ -197,8 +197,8 @@ void ExpectCollisionsAreReal(const ScenarioDef& scenario, const World& world, co
     ASSERT_NE(gap, step.gap.end()) << label << ": rake " << hit.rake << " obstacle "
                                    << hit.obstacle_id << " never near at t = " << hit.time;
     EXPECT_LE(gap->second, step.slack + 1e-9)
-        << label << ": false collision of rake " << hit.rake << " with obstacle "
-        << hit.obstacle_id << " at t = " << hit.time << " (sampled gap " << gap->second << ")";
+        << label << ": false collision of rake " << hit.rake << " with obstacle " << hit.obstacle_id
+        << " at t = " << hit.time << " (sampled gap " << gap->second << ")";
   }
   for (std::size_t k = 0; k < trace.frames.size(); ++k) {
     if (trace.frames[k].time >= first_report) break;
@@ -223,8 +223,9 @@ TEST_P(GrazeTest, NoFalseCollisionWhenDrivenStraightPast) {
   const Trace trace = DriveStraight(scenario, world);
   EXPECT_EQ(trace.outcome, Outcome::kReached) << trace.reason;
   EXPECT_TRUE(trace.collisions.empty())
-      << c.file << ": " << trace.collisions.size() << " collisions, first at t = "
-      << trace.collisions.front().time << " with obstacle " << trace.collisions.front().obstacle_id;
+      << c.file << ": " << trace.collisions.size()
+      << " collisions, first at t = " << trace.collisions.front().time << " with obstacle "
+      << trace.collisions.front().obstacle_id;
 
   const std::vector<StepGaps> steps = SampledGaps(scenario, world, trace);
   const double slack = LargestSlack(steps);
@@ -360,7 +361,8 @@ TEST(SweptTest, ARakeTurningInPlaceHitsASpikeInsideTheArcItsCornerSweeps) {
   ASSERT_FALSE(SweptConvexOverlaps(TransformPolygon(r.outline, from),
                                    TransformPolygon(r.outline, to), inside));
   // Half way through the turn the rake holds the tip.
-  ASSERT_TRUE(PolygonsOverlap(inside, TransformPolygon(r.outline, Pose2{{0.0, 0.0}, 0.5 * r.turn})));
+  ASSERT_TRUE(
+      PolygonsOverlap(inside, TransformPolygon(r.outline, Pose2{{0.0, 0.0}, 0.5 * r.turn})));
   World world;
   const int spike = world.AddStatic(inside);
   const std::optional<int> hit = world.SweptHit(r.outline, from, to, 0.0, 0.05);
@@ -401,8 +403,8 @@ TEST(SweptTest, AFollowerTurningWhileItDrivesHitsWhatItsCornerPathHolds) {
   ASSERT_FALSE(PolygonsOverlap(inside, TransformPolygon(r.outline, to)));
   ASSERT_FALSE(SweptConvexOverlaps(TransformPolygon(r.outline, from),
                                    TransformPolygon(r.outline, to), inside));
-  ASSERT_TRUE(PolygonsOverlap(
-      inside, TransformPolygon(r.outline, Pose2{{0.005, 0.0}, 0.5 * r.turn})));
+  ASSERT_TRUE(
+      PolygonsOverlap(inside, TransformPolygon(r.outline, Pose2{{0.005, 0.0}, 0.5 * r.turn})));
   World world;
   world.AddStatic(inside);
   EXPECT_TRUE(world.SweptHit(r.outline, from, to, 0.0, 0.05).has_value());

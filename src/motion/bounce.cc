@@ -40,8 +40,8 @@ class Bounce final : public ObstacleMotion {
     const double first = std::floor(t0 / leg);
     if (std::ceil(t1 / leg) - first > kMaxMotionPieces) {
       // Back and forth many times within the span: anywhere on the segment, any heading.
-      out->push_back(MotionPiece{t0, t1, true, Pose2{(a_ + b_) * 0.5, out_heading_}, {}, 0.0,
-                                 0.5 * length_});
+      out->push_back(
+          MotionPiece{t0, t1, true, Pose2{(a_ + b_) * 0.5, out_heading_}, {}, 0.0, 0.5 * length_});
       return;
     }
     const Vec2 velocity = (b_ - a_) * (speed_ / length_);

@@ -88,7 +88,7 @@ class TrackReplay final : public ObstacleMotion {
   void AppendPresent(double lo, double hi, std::vector<MotionPiece>* out) const {
     const std::size_t begin = SegmentAt(lo);
     std::size_t end = lo < hi ? SegmentAt(hi) + 1 : begin + 1;  // one past the last
-    if (end - 1 > begin && samples_[end - 1].t >= hi) --end;  // no piece of length 0 at hi
+    if (end - 1 > begin && samples_[end - 1].t >= hi) --end;    // no piece of length 0 at hi
     if (end - begin > static_cast<std::size_t>(kMaxMotionPieces)) {
       // Many samples within the span: within the farthest sample of where it starts.
       const Pose2 start = PoseOnSegment(begin, lo);

@@ -102,8 +102,8 @@ class Waypoints final : public ObstacleMotion {
         const Pose2 start = *PoseAt(t0);
         double slack = 0.0;
         for (const Phase& phase : phases_) {
-          slack = std::max({slack, Distance(phase.from, start.position),
-                            Distance(phase.to, start.position)});
+          slack = std::max(
+              {slack, Distance(phase.from, start.position), Distance(phase.to, start.position)});
         }
         out->push_back(MotionPiece{t0, t1, true, start, {}, 0.0, slack});
         return;
@@ -128,8 +128,7 @@ class Waypoints final : public ObstacleMotion {
         remaining = phase->t1 - tau;
       }
       // At least one representable step, so the walk always advances.
-      const double end =
-          std::min(std::max(from + remaining, std::nextafter(from, kInfinity)), t1);
+      const double end = std::min(std::max(from + remaining, std::nextafter(from, kInfinity)), t1);
       out->push_back(MotionPiece{from, end, true, pose, velocity, turn_rate, 0.0});
       if (end >= t1) return;
       from = end;

@@ -5,11 +5,11 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <variant>
-#include <mutex>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "world/ray_filter.h"
@@ -498,19 +498,25 @@ std::optional<int> World::SweptHit(const Polygon& local, const Pose2& from, cons
     const std::size_t i = static_cast<std::size_t>(c);
     if (!BoxesTouch(swept_box, static_bounds_[i])) continue;
     const Shape& shape = static_shapes_[i];
-    const auto within = [&](const Polygon& h, double margin) { return ShapeWithin(shape, h, margin); };
+    const auto within = [&](const Polygon& h, double margin) {
+      return ShapeWithin(shape, h, margin);
+    };
     if (!within(hull, bulge)) continue;
     record(static_ids_[i],
-           FirstContact(sweep, t0, t1, hit_time,
-                        [&](const Polygon& p) { return ShapeOverlapsPolygon(shape, p); }, within));
+           FirstContact(
+               sweep, t0, t1, hit_time,
+               [&](const Polygon& p) { return ShapeOverlapsPolygon(shape, p); }, within));
   }
   for (std::size_t g = 0; g < grids_.size(); ++g) {
     const OccupancyGrid& grid = grids_[g];
-    const auto within = [&](const Polygon& h, double margin) { return GridWithin(grid, h, margin); };
+    const auto within = [&](const Polygon& h, double margin) {
+      return GridWithin(grid, h, margin);
+    };
     if (!within(hull, bulge)) continue;
-    record(-1 - static_cast<int>(g),
-           FirstContact(sweep, t0, t1, hit_time,
-                        [&](const Polygon& p) { return grid.Overlaps(p); }, within));
+    record(
+        -1 - static_cast<int>(g),
+        FirstContact(
+            sweep, t0, t1, hit_time, [&](const Polygon& p) { return grid.Overlaps(p); }, within));
   }
 
   // Moving obstacles, one motion piece at a time: within a piece the obstacle moves

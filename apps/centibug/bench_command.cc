@@ -37,6 +37,7 @@ struct BenchOptions {
   std::string shard = "1/1";
   std::vector<std::string> merge;
   std::string dump_dir;
+  std::string traces_dir;
   bool no_plots = false;
   std::string plot_script;
   std::string data_dir;
@@ -272,6 +273,7 @@ int Execute(const BenchOptions& options) {
   bench::RunnerOptions runner;
   runner.jobs = jobs;
   runner.dump_dir = options.dump_dir;
+  runner.traces_dir = options.traces_dir;
   runner.git_revision = bench::GitRevision(ExecutableDir());
   runner.load = load;
   runner.progress = ProgressBar(options.quiet);
@@ -298,9 +300,21 @@ int Execute(const BenchOptions& options) {
     for (std::size_t i = 0; i < std::min(kShown, dump_errors.size()); ++i) {
       fmt::print(stderr, "error: {}\n", dump_errors[i]);
     }
-    fmt::print(stderr,
-               "error: {} of {} dump files could not be written ({}/runs.csv is complete)\n",
-               dump_errors.size(), runs.size(), out_dir);
+    // Messages start "cannot write dump file" or "cannot write traces into" (runner.cc).
+    const auto traces = static_cast<std::size_t>(
+        std::count_if(dump_errors.begin(), dump_errors.end(), [](const std::string& message) {
+          return message.rfind("cannot write traces", 0) == 0;
+        }));
+    if (dump_errors.size() > traces) {
+      fmt::print(stderr,
+                 "error: {} of {} dump files could not be written ({}/runs.csv is complete)\n",
+                 dump_errors.size() - traces, runs.size(), out_dir);
+    }
+    if (traces > 0) {
+      fmt::print(stderr,
+                 "error: {} of {} trace folders could not be written ({}/runs.csv is complete)\n",
+                 traces, runs.size(), out_dir);
+    }
     return kExitBadInput;
   }
   if (!options.quiet) {
@@ -326,7 +340,8 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
       "and plots");
   command->footer(
       "Exit codes: 0 = all runs done and written (whatever their outcomes), 1 = bad input or\n"
-      "I/O error (also a --dump file that could not be written; runs.csv is still complete).\n"
+      "I/O error (also a --dump file or --traces folder that could not be written; runs.csv\n"
+      "is still complete).\n"
       "See docs/benchmarks.md.\n"
       "Examples:\n"
       "  centibug bench suites/quick.yaml --jobs 2\n"
@@ -345,6 +360,9 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
       ->expected(1, -1);
   command->add_option("--dump", options->dump_dir,
                       "Also write every run's scenario YAML here (`centibug run` reproduces it)");
+  command->add_option("--traces", options->traces_dir,
+                      "Also write every run's trace.csv and result.json (as `centibug run` does) "
+                      "into DIR/<the --dump file name without .yaml>/");
   command->add_flag("--no-plots", options->no_plots, "Do not call scripts/plot_bench.py");
   command->add_option(
       "--plot-script", options->plot_script,

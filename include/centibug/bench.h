@@ -175,6 +175,10 @@ struct RunnerOptions {
   /// `<run index, zero-padded>__<scenario>__<planner>__s<seed>.yaml` (the run index keeps
   /// names distinct when sanitising maps two planner names to the same text).
   std::string dump_dir;
+  /// Non-empty: write every run's trace.csv and result.json (as `centibug run --out` writes
+  /// them) into `<traces_dir>/<the dump file's name without .yaml>/`. A folder that cannot be
+  /// written is reported like a dump file (dump_errors) and never changes the run's row.
+  std::string traces_dir;
   std::string git_revision = "unknown";
   LoadOptions load;
   /// Non-empty: write the CSV header here at the start and append every run's row as soon as

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "bench/generate_common.h"
+#include "bench/run_traces.h"
 #include "centibug/bench.h"
 #include "centibug/errors.h"
 #include "centibug/metrics.h"
@@ -115,17 +116,20 @@ std::string DumpName(const std::string& text) {
 // (zero-padded to the suite's run count, so names sort in run order) makes the name unique:
 // sanitising alone maps e.g. planner entries 'a/b' and 'a_b' to the same text. The variant
 // is left out for a suite without `variants:` (names as before the axis existed).
-std::string DumpPath(const std::string& dir, const RunSpec& run, const BenchCase& bench_case,
-                     const Variant& variant, const PlannerEntry& planner) {
+std::string RunStem(const RunSpec& run, const BenchCase& bench_case, const Variant& variant,
+                    const PlannerEntry& planner) {
   const std::size_t width = std::to_string(run.total > 0 ? run.total - 1 : 0).size();
   std::string index = std::to_string(run.index);
   if (index.size() < width) index.insert(0, width - index.size(), '0');
   const bool plain = variant.name == "default" && variant.overrides.empty();
-  return (std::filesystem::path(dir) /
-          (index + "__" +
-           DumpName(bench_case.name + (plain ? "" : "__" + variant.name) + "__" + planner.name +
-                    "__s" + std::to_string(run.seed)) +
-           ".yaml"))
+  return index + "__" +
+         DumpName(bench_case.name + (plain ? "" : "__" + variant.name) + "__" + planner.name +
+                  "__s" + std::to_string(run.seed));
+}
+
+std::string DumpPath(const std::string& dir, const RunSpec& run, const BenchCase& bench_case,
+                     const Variant& variant, const PlannerEntry& planner) {
+  return (std::filesystem::path(dir) / (RunStem(run, bench_case, variant, planner) + ".yaml"))
       .string();
 }
 
@@ -271,6 +275,7 @@ std::vector<CsvRow> RunSuite(const Suite& suite, const std::vector<RunSpec>& run
 
   std::vector<CsvRow> rows(runs.size());
   std::vector<std::string> dump_failures(runs.size());  // per run, "" = written or not asked
+  std::vector<std::string> trace_failures(runs.size());  // the same for --traces folders
   std::atomic<std::size_t> cursor{0};
   std::atomic<bool> stop{false};  // set when the runner unwinds: workers take no new run
   std::atomic<std::size_t> done{0};
@@ -315,6 +320,23 @@ std::vector<CsvRow> RunSuite(const Suite& suite, const std::vector<RunSpec>& run
                               MakePlanner(planner.type, params[run.planner_index]));
           const Trace trace = simulator.Run();
           metrics = ComputeMetrics(prepared->scenario, trace);
+          if (!options.traces_dir.empty()) {
+            // Inside the run's try only for the trace's lifetime: a folder that cannot be
+            // written is an I/O problem of the command, not an outcome of the run.
+            const std::string folder =
+                (std::filesystem::path(options.traces_dir) /
+                 RunStem(run, bench_case, variant, planner))
+                    .string();
+            try {
+              internal::WriteRunTraces(
+                  folder,
+                  internal::RunScenario(prepared->scenario, planner.type,
+                                        params[run.planner_index], run.seed, prepared->max_time_s),
+                  trace, *metrics);
+            } catch (const std::exception& e) {
+              trace_failures[i] = "cannot write traces into " + folder + ": " + e.what();
+            }
+          }
         } catch (const std::exception& e) {
           error = e.what();
           metrics.reset();
@@ -389,10 +411,13 @@ std::vector<CsvRow> RunSuite(const Suite& suite, const std::vector<RunSpec>& run
   }
   guard.finished = true;
   for (std::thread& thread : threads) thread.join();
-  for (std::string& failure : dump_failures) {
-    if (failure.empty()) continue;
-    if (dump_errors == nullptr) throw std::runtime_error(failure);
-    dump_errors->push_back(std::move(failure));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    // In run order: the dump file's message, then the trace folder's.
+    for (std::string* failure : {&dump_failures[i], &trace_failures[i]}) {
+      if (failure->empty()) continue;
+      if (dump_errors == nullptr) throw std::runtime_error(*failure);
+      dump_errors->push_back(std::move(*failure));
+    }
   }
   return rows;
 }

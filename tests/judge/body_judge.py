@@ -1,0 +1,311 @@
+#!/usr/bin/python3
+"""The independent body judge: checks from a run's trace alone that centibug's robot did
+only what a physical chain of rigid rakes can do. It shares no code with the simulator (its
+own rectangle geometry, rect_geometry.py, and its own readers, run_reader.py).
+
+Checks, on the initial pose and every frame (docs/body-judge.md):
+  self_overlap      two non-adjacent rakes overlap (penetration depth > TOL_M)
+  adjacent_overlap  two neighbouring rakes overlap
+  turn_rate         the head turned more than turn_rate * dt in one step (+ TOL_RAD)
+  pan_rate          the sensor panned more than turn_rate * dt in one step (if traced)
+  hitch             a neighbour's centre is not at chord distance hitch_spacing (+- TOL_M)
+  sweep_overlap     between two frames, rakes interpolated at SWEEP_SUBSTEPS - 1 inner
+                    instants overlap a non-adjacent rake
+
+Usage:
+  body_judge.py RUN_DIR --scenario SCENARIO.yaml [--json]
+  body_judge.py --traces DIR --dump DUMP_DIR [--json] [--totals]
+                (every DIR/<stem>/ with DUMP_DIR/<stem>.yaml, as `centibug bench --traces
+                DIR --dump DUMP_DIR` writes them)
+Exit code: 0 when every run judged is clean, 1 when a check failed, 2 for unreadable input.
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rect_geometry import penetration_depth_cs, wrap_angle  # noqa: E402
+from run_reader import JudgeInputError, read_run  # noqa: E402
+
+TOL_M = 1e-9
+TOL_RAD = 1e-9
+SWEEP_SUBSTEPS = 4          # inner instants at 1/4, 2/4, 3/4 of each step
+CHUNK_ELEMENTS = 1 << 20    # frames x pairs judged per numpy call (bounds memory)
+KINDS = ("self_overlap", "adjacent_overlap", "turn_rate", "pan_rate", "hitch", "sweep_overlap")
+
+
+class KindReport:
+    """Violations of one kind: how many frames (steps for sweeps), the worst, the first."""
+
+    def __init__(self):
+        self.frames = 0
+        self.worst = 0.0
+        self.first = None
+
+    def add(self, frames, worst, first):
+        if frames == 0:
+            return
+        self.frames += frames
+        self.worst = max(self.worst, worst)
+        if self.first is None:
+            self.first = first
+
+    def as_dict(self):
+        return {"frames": self.frames, "worst": self.worst, "first": self.first}
+
+
+def _step_and_time(run, k):
+    """(step, time) of state k, where state 0 is the initial pose and k >= 1 is frame k - 1."""
+    if k == 0:
+        return -1, 0.0
+    return int(run.steps[k - 1]), float(run.times[k - 1])
+
+
+def _pair_depths(x, y, theta, pairs, half_length, half_width):
+    """Penetration depth (S, P) of every pair in every state; x, y, theta are (S, N)."""
+    c, s = np.cos(theta), np.sin(theta)
+    i, j = pairs[:, 0], pairs[:, 1]
+    return penetration_depth_cs(x[:, j] - x[:, i], y[:, j] - y[:, i], c[:, i], s[:, i],
+                                c[:, j], s[:, j], half_length, half_width)
+
+
+def _overlaps(report, states, pairs, half_length, half_width, describe):
+    """Judges `pairs` (P, 2) of rakes in every state (S, N, 3) chunk by chunk into `report`."""
+    if len(pairs) == 0 or len(states) == 0:
+        return
+    chunk = max(1, CHUNK_ELEMENTS // len(pairs))
+    for begin in range(0, len(states), chunk):
+        s = states[begin:begin + chunk]
+        depth = _pair_depths(s[:, :, 0], s[:, :, 1], s[:, :, 2], pairs, half_length, half_width)
+        bad = depth > TOL_M
+        rows = np.nonzero(bad.any(axis=1))[0]
+        if rows.size == 0:
+            continue
+        r = rows[0]
+        p = int(np.argmax(depth[r]))
+        first = describe(begin + int(r))
+        first.update({"rakes": [int(pairs[p, 0]), int(pairs[p, 1])],
+                      "depth_m": float(depth[r, p])})
+        report.add(int(rows.size), float(depth[bad].max()), first)
+
+
+def judge_run(run):
+    """Every check on one run; returns {kind: KindReport} and the number of states judged."""
+    body = run.body
+    a, b = body.half_length, body.half_width
+    n = body.rakes
+    states = np.concatenate([run.initial[None], run.poses], axis=0)  # (F + 1, N, 3)
+    reports = {kind: KindReport() for kind in KINDS}
+
+    def at_state(k):
+        step, t = _step_and_time(run, k)
+        return {"step": step, "time_s": t}
+
+    far = np.array([(i, j) for i in range(n) for j in range(i + 2, n)], dtype=np.int64)
+    far = far.reshape(-1, 2)
+    near = np.array([(i, i + 1) for i in range(n - 1)], dtype=np.int64).reshape(-1, 2)
+    _overlaps(reports["self_overlap"], states, far, a, b, at_state)
+    _overlaps(reports["adjacent_overlap"], states, near, a, b, at_state)
+
+    # Steps between consecutive states (1 per row; more in a trace thinned by --trace-stride).
+    previous_steps = np.concatenate([[-1], run.steps])
+    step_gap = np.diff(previous_steps).astype(float)
+    limit = body.turn_rate * body.dt * step_gap
+    turn = np.abs(wrap_angle(np.diff(states[:, 0, 2])))
+    _limit_check(reports["turn_rate"], run, turn, limit)
+    if run.pan is not None:
+        pan = np.abs(np.diff(np.concatenate([[0.0], run.pan])))
+        _limit_check(reports["pan_rate"], run, pan, limit)
+
+    if n > 1:
+        chord = np.hypot(np.diff(states[:, :, 0], axis=1), np.diff(states[:, :, 1], axis=1))
+        error = np.abs(chord - body.hitch_spacing)
+        bad = error > TOL_M
+        rows = np.nonzero(bad.any(axis=1))[0]
+        if rows.size:
+            r = int(rows[0])
+            p = int(np.argmax(np.where(bad[r], error[r], -np.inf)))
+            first = at_state(r)
+            first.update({"rakes": [p, p + 1], "distance_m": float(chord[r, p]),
+                          "hitch_m": body.hitch_spacing})
+            reports["hitch"].add(int(rows.size), float(error[bad].max()), first)
+
+    _sweep(reports["sweep_overlap"], run, states, far, a, b)
+    return reports, len(states)
+
+
+def _limit_check(report, run, change, limit):
+    excess = change - limit
+    bad = np.nonzero(excess > TOL_RAD)[0]
+    if bad.size:
+        k = int(bad[0])
+        step, t = _step_and_time(run, k + 1)
+        report.add(int(bad.size), float(excess[bad].max()),
+                   {"step": step, "time_s": t, "change_rad": float(change[k]),
+                    "limit_rad": float(limit[k])})
+
+
+def _sweep(report, run, states, far, a, b):
+    """Non-adjacent overlaps at the inner instants of every step (linear in position, the
+    short way round in heading). A step counts once however many instants overlap; its
+    first violation is the earliest instant's deepest pair."""
+    if len(far) == 0 or len(states) < 2:
+        return
+    steps = len(states) - 1
+    worst = np.full(steps, -np.inf)       # deepest overlap of each step over its instants
+    first_fraction = np.zeros(steps)      # the earliest overlapping instant of each step
+    first_pair = np.zeros(steps, dtype=np.int64)
+    first_depth = np.zeros(steps)
+    chunk = max(1, CHUNK_ELEMENTS // len(far))
+    for begin in range(0, steps, chunk):
+        end = min(begin + chunk, steps)
+        s0, s1 = states[begin:end], states[begin + 1:end + 1]
+        turn = wrap_angle(s1[:, :, 2] - s0[:, :, 2])
+        rows = slice(begin, begin + len(s0))
+        for q in range(1, SWEEP_SUBSTEPS):
+            f = q / SWEEP_SUBSTEPS
+            depth = _pair_depths(s0[:, :, 0] + f * (s1[:, :, 0] - s0[:, :, 0]),
+                                 s0[:, :, 1] + f * (s1[:, :, 1] - s0[:, :, 1]),
+                                 s0[:, :, 2] + f * turn, far, a, b)
+            pair = np.argmax(depth, axis=1)
+            best = depth[np.arange(len(depth)), pair]
+            new = (best > TOL_M) & (worst[rows] <= TOL_M)
+            first_fraction[rows] = np.where(new, f, first_fraction[rows])
+            first_pair[rows] = np.where(new, pair, first_pair[rows])
+            first_depth[rows] = np.where(new, best, first_depth[rows])
+            worst[rows] = np.maximum(worst[rows], best)
+    bad = np.nonzero(worst > TOL_M)[0]
+    if bad.size:
+        k = int(bad[0])
+        step, t = _step_and_time(run, k + 1)
+        p = int(first_pair[k])
+        report.add(int(bad.size), float(worst[bad].max()),
+                   {"step": step, "time_s": t, "fraction": float(first_fraction[k]),
+                    "rakes": [int(far[p, 0]), int(far[p, 1])], "depth_m": float(first_depth[k])})
+
+
+def summary(run, reports, states, seconds):
+    """The JSON summary of one run."""
+    return {
+        "run": run.folder,
+        "scenario": run.result.get("scenario"),
+        "planner": run.result.get("planner"),
+        "outcome": run.result.get("outcome"),
+        "rakes": run.body.rakes,
+        "states": states,
+        "clean": all(reports[kind].frames == 0 for kind in KINDS),
+        "violations": {kind: reports[kind].as_dict() for kind in KINDS},
+        "pan_checked": run.pan is not None,
+        "judge_seconds": seconds,
+    }
+
+
+def judge_folder(folder, scenario_path):
+    begin = time.perf_counter()
+    run = read_run(folder, scenario_path)
+    reports, states = judge_run(run)
+    return summary(run, reports, states, time.perf_counter() - begin)
+
+
+def format_text(result):
+    lines = ["%s: %s (%d states, %d rakes)" % (result["run"], "clean" if result["clean"] else
+                                                "VIOLATIONS", result["states"], result["rakes"])]
+    for kind in KINDS:
+        v = result["violations"][kind]
+        if v["frames"]:
+            lines.append("  %-16s %6d  worst %.3g  first %s" %
+                         (kind, v["frames"], v["worst"], json.dumps(v["first"])))
+    return "\n".join(lines)
+
+
+def planner_of_stem(stem, fallback):
+    """The planner entry of a bench run folder `<run>__<scenario>[__<variant>]__<planner>__s<seed>`."""
+    parts = stem.split("__")
+    return parts[-2] if len(parts) >= 4 and parts[-1].startswith("s") else fallback
+
+
+def judge_traces(traces_dir, dump_dir):
+    """Every run folder of `centibug bench --traces`: [(stem, summary)], in name order."""
+    out = []
+    for stem in sorted(os.listdir(traces_dir)):
+        folder = os.path.join(traces_dir, stem)
+        if not os.path.isdir(folder):
+            continue
+        scenario = os.path.join(dump_dir, stem + ".yaml")
+        if not os.path.isfile(scenario):
+            raise JudgeInputError(scenario, 0, "", "no scenario for run folder %s (give the "
+                                  "--dump folder of the same bench run)" % folder)
+        out.append((stem, judge_folder(folder, scenario)))
+    return out
+
+
+def totals(results):
+    """{planner: {kind: runs with a violation of that kind, "runs": runs}}."""
+    table = {}
+    for stem, result in results:
+        row = table.setdefault(planner_of_stem(stem, result["planner"]),
+                               dict({"runs": 0}, **{kind: 0 for kind in KINDS}))
+        row["runs"] += 1
+        for kind in KINDS:
+            row[kind] += 1 if result["violations"][kind]["frames"] else 0
+    return table
+
+
+def format_totals(table):
+    width = max([len("planner")] + [len(p) for p in table])
+    lines = [("%-*s %6s " % (width, "planner", "runs")) + " ".join("%16s" % k for k in KINDS)]
+    for planner in sorted(table):
+        row = table[planner]
+        lines.append(("%-*s %6d " % (width, planner, row["runs"])) +
+                     " ".join("%16d" % row[k] for k in KINDS))
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("run_dir", nargs="?", help="a `centibug run --out` folder")
+    parser.add_argument("--scenario", help="the run's scenario YAML (robot dimensions, sim.dt)")
+    parser.add_argument("--traces", help="a `centibug bench --traces` folder")
+    parser.add_argument("--dump", help="the `centibug bench --dump` folder of the same run")
+    parser.add_argument("--json", action="store_true", help="print JSON instead of text")
+    parser.add_argument("--totals", action="store_true",
+                        help="with --traces: also print runs with violations per planner x kind")
+    args = parser.parse_args(argv)
+    try:
+        if args.traces:
+            if args.run_dir or args.scenario or not args.dump:
+                parser.error("--traces needs --dump, and takes no RUN_DIR or --scenario")
+            begin = time.perf_counter()
+            results = judge_traces(args.traces, args.dump)
+            seconds = time.perf_counter() - begin
+            table = totals(results)
+            if args.json:
+                print(json.dumps({"runs": [r for _, r in results], "totals": table,
+                                  "seconds": seconds}, indent=1))
+            else:
+                for _, result in results:
+                    if not result["clean"]:
+                        print(format_text(result))
+                if args.totals:
+                    print(format_totals(table))
+                states = sum(r["states"] for _, r in results)
+                print("judged %d runs, %d states in %.2f s; %d clean" %
+                      (len(results), states, seconds, sum(r["clean"] for _, r in results)))
+            return 0 if all(r["clean"] for _, r in results) else 1
+        if not args.run_dir or not args.scenario:
+            parser.error("give RUN_DIR and --scenario (or --traces DIR --dump DIR)")
+        result = judge_folder(args.run_dir, args.scenario)
+    except JudgeInputError as e:
+        print("error: %s" % e, file=sys.stderr)
+        return 2
+    print(json.dumps(result, indent=1) if args.json else format_text(result))
+    return 0 if result["clean"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

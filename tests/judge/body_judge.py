@@ -17,6 +17,8 @@ Usage:
   body_judge.py --traces DIR --dump DUMP_DIR [--json] [--totals]
                 (every DIR/<stem>/ with DUMP_DIR/<stem>.yaml, as `centibug bench --traces
                 DIR --dump DUMP_DIR` writes them)
+  body_judge.py --merge REPORT.json... [--out JOINED.json]
+                (joins --traces --json reports, e.g. of several shards; prints the totals)
 Exit code: 0 when every run judged is clean, 1 when a check failed, 2 for unreadable input.
 """
 import argparse
@@ -265,6 +267,22 @@ def format_totals(table):
     return "\n".join(lines)
 
 
+def merge_reports(paths):
+    """The --json outputs of several `--traces` judgements (e.g. one per shard) as one:
+    {"runs": [...], "totals": {planner: {...}}, "seconds": total}."""
+    runs, seconds = [], 0.0
+    for path in paths:
+        try:
+            with open(path, encoding="utf-8") as f:
+                report = json.load(f)
+        except (OSError, json.JSONDecodeError) as e:
+            raise JudgeInputError(path, 0, "", "not a judge report: %s" % e) from None
+        runs.extend(report["runs"])
+        seconds += report["seconds"]
+    pairs = [(os.path.basename(r["run"]), r) for r in runs]
+    return {"runs": runs, "totals": totals(pairs), "seconds": seconds}
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -275,8 +293,28 @@ def main(argv=None):
     parser.add_argument("--json", action="store_true", help="print JSON instead of text")
     parser.add_argument("--totals", action="store_true",
                         help="with --traces: also print runs with violations per planner x kind")
+    parser.add_argument("--merge", nargs="+", metavar="REPORT.json",
+                        help="join the --traces --json reports given (one per shard): print the "
+                             "violating runs and the totals; with --out also write the joined "
+                             "report")
+    parser.add_argument("--out", help="with --merge: write the joined JSON report here")
     args = parser.parse_args(argv)
     try:
+        if args.merge:
+            joined = merge_reports(args.merge)
+            if args.out:
+                with open(args.out, "w", encoding="utf-8") as f:
+                    json.dump(joined, f, indent=1)
+            for result in joined["runs"]:
+                if not result["clean"]:
+                    print(format_text(result))
+            print(format_totals(joined["totals"]))
+            runs = joined["runs"]
+            print("judged %d runs, %d states in %.1f s (%.0f states/s); %d clean" %
+                  (len(runs), sum(r["states"] for r in runs), joined["seconds"],
+                   sum(r["states"] for r in runs) / max(joined["seconds"], 1e-9),
+                   sum(r["clean"] for r in runs)))
+            return 0 if all(r["clean"] for r in runs) else 1
         if args.traces:
             if args.run_dir or args.scenario or not args.dump:
                 parser.error("--traces needs --dump, and takes no RUN_DIR or --scenario")

@@ -1,5 +1,5 @@
 // End-to-end tests of `centibug optimal` (map + .scen mode, option checks) and `centibug
-// bench` (shard merges, dumps, job counts): exit codes and what the summaries claim.
+// bench` (shard merges, dumps, traces, job counts): exit codes and what the summaries claim.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -99,6 +99,94 @@ TEST_F(BenchCliTest, UnwritableDumpFailsTheCommandButNotTheRuns) {
   EXPECT_NE(result.err.find("4 of 4 dump files could not be written"), std::string::npos)
       << result.err;
   // runs.csv is complete and no run became an 'error'.
+  const std::string csv = ReadFile(out / "runs.csv");
+  int lines = 0;
+  for (const char c : csv) lines += c == '\n' ? 1 : 0;
+  EXPECT_EQ(lines, 1 + 4) << csv;
+  EXPECT_EQ(csv.find(",error,"), std::string::npos) << csv;
+}
+
+// Drops the lines of result.json that differ between two runs of one scenario: the wall
+// clock and the path the scenario was read from.
+std::string WithoutWallClockAndSource(const std::string& json) {
+  std::string out;
+  std::size_t begin = 0;
+  while (begin < json.size()) {
+    std::size_t end = json.find('\n', begin);
+    if (end == std::string::npos) end = json.size();
+    const std::string line = json.substr(begin, end - begin);
+    if (line.find("\"planner_us_per_step\"") == std::string::npos &&
+        line.find("\"scenario_source\"") == std::string::npos) {
+      out += line + "\n";
+    }
+    begin = end + 1;
+  }
+  return out;
+}
+
+TEST_F(BenchCliTest, TracesAreWhatCentibugRunWritesForTheDumpedScenario) {
+  const fs::path suite = Write("suite.yaml", TinySuiteText());
+  const fs::path plain = dir_ / "plain";
+  ASSERT_EQ(Run("bench " + Quote(suite.string()) + " --jobs 2 --no-plots -q --out " +
+                Quote(plain.string()))
+                .exit_code,
+            0);
+  const fs::path out = dir_ / "out";
+  const fs::path dumps = dir_ / "dumps";
+  const fs::path traces = dir_ / "traces";
+  const CliResult result =
+      Run("bench " + Quote(suite.string()) + " --jobs 2 --no-plots -q --out " +
+          Quote(out.string()) + " --dump " + Quote(dumps.string()) + " --traces " +
+          Quote(traces.string()));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  // The runs are the same with and without --traces: compare the trace hashes (the last
+  // column; the wall-clock columns differ from run to run).
+  auto hashes = [](const std::string& csv) {
+    std::string column;
+    std::size_t begin = 0;
+    while (begin < csv.size()) {
+      const std::size_t end = csv.find('\n', begin);
+      const std::string line = csv.substr(begin, end - begin);
+      column += line.substr(line.rfind(',') + 1) + "\n";
+      begin = end == std::string::npos ? csv.size() : end + 1;
+    }
+    return column;
+  };
+  EXPECT_EQ(hashes(ReadFile(out / "runs.csv")), hashes(ReadFile(plain / "runs.csv")));
+  int folders = 0;
+  for (const auto& entry : fs::directory_iterator(traces)) {
+    ++folders;
+    const std::string stem = entry.path().filename().string();
+    const fs::path dump = dumps / (stem + ".yaml");
+    ASSERT_TRUE(fs::exists(dump)) << stem;
+    const fs::path rerun = dir_ / ("rerun-" + stem);
+    const CliResult again =
+        Run("run " + Quote(dump.string()) + " --quiet --out " + Quote(rerun.string()));
+    ASSERT_TRUE(again.exit_code == 0 || again.exit_code == 2) << again.err;
+    EXPECT_EQ(ReadFile(entry.path() / "trace.csv"), ReadFile(rerun / "trace.csv")) << stem;
+    EXPECT_EQ(WithoutWallClockAndSource(ReadFile(entry.path() / "result.json")),
+              WithoutWallClockAndSource(ReadFile(rerun / "result.json")))
+        << stem;
+  }
+  EXPECT_EQ(folders, 4);
+  EXPECT_TRUE(fs::exists(traces / "3__traps-3-0__bug2__s2" / "trace.csv"));
+}
+
+TEST_F(BenchCliTest, UnwritableTracesFailTheCommandButNotTheRuns) {
+  const fs::path suite = Write("suite.yaml", TinySuiteText());
+  const fs::path blocker = Write("traces", "a file where the traces folder should be\n");
+  const fs::path out = dir_ / "out";
+  const CliResult result =
+      Run("bench " + Quote(suite.string()) + " --jobs 2 --no-plots -q --traces " +
+          Quote(blocker.string()) + " --out " + Quote(out.string()));
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("cannot write traces into " +
+                            (blocker / "0__traps-3-0__mcsb__s1").string()),
+            std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("4 of 4 trace folders could not be written"), std::string::npos)
+      << result.err;
+  EXPECT_EQ(result.err.find("dump files could not be written"), std::string::npos) << result.err;
   const std::string csv = ReadFile(out / "runs.csv");
   int lines = 0;
   for (const char c : csv) lines += c == '\n' ? 1 : 0;

@@ -276,6 +276,21 @@ def test_a_scenario_that_is_not_the_runs_is_refused(tmp_path):
         judge(folder, str(word))
 
 
+def test_rows_with_the_wrong_field_count_and_empty_traces_are_errors(tmp_path):
+    folder, scenario = write_run(tmp_path / "run", drive_straight(5))
+    trace = os.path.join(folder, "trace.csv")
+    with open(trace) as f:
+        lines = f.read().splitlines()
+    with open(trace, "w") as f:
+        f.write("\n".join(lines[:3] + [lines[3] + ",7"] + lines[4:]) + "\n")
+    with pytest.raises(JudgeInputError, match=r"trace\.csv:4: 27 fields, the header has 26"):
+        judge(folder, scenario)
+    with open(trace, "w") as f:
+        f.write(lines[0] + "\n")
+    with pytest.raises(JudgeInputError, match=r"trace\.csv:2: no frames"):
+        judge(folder, scenario)
+
+
 def test_missing_files_and_columns_are_errors(tmp_path):
     folder, scenario = write_run(tmp_path / "run", drive_straight(5))
     os.remove(os.path.join(folder, "result.json"))

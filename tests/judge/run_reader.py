@@ -173,12 +173,24 @@ def read_result(path):
 def read_trace(path):
     """(header, steps, times, poses (F, N, 3), pan or None) of a trace.csv."""
     try:
-        with open(path, newline="", encoding="utf-8") as f:
-            header = next(csv.reader([f.readline()]), [])
+        with open(path, encoding="utf-8") as f:
+            lines = f.read().splitlines()
     except OSError as e:
         raise JudgeInputError(path, 0, "", "cannot read: %s" % e.strerror) from None
+    except UnicodeDecodeError:
+        raise JudgeInputError(path, 0, "", "not UTF-8 text") from None
+    header = next(csv.reader(lines[:1]), [])
     if not header:
         raise JudgeInputError(path, 1, "", "empty file (no header)")
+    rows = lines[1:]
+    if not rows:
+        raise JudgeInputError(path, 2, "", "no frames (a run has at least one step)")
+    # trace.csv has no quoted fields (numbers and command names): a row is its commas.
+    commas = len(header) - 1
+    for k, row in enumerate(rows):
+        if row.count(",") != commas:
+            raise JudgeInputError(path, k + 2, "", "%d fields, the header has %d" %
+                                  (row.count(",") + 1, len(header)))
     index = {name: i for i, name in enumerate(header)}
     for name in ("step", "time_s", "x0", "y0", "heading0"):
         if name not in index:
@@ -194,7 +206,7 @@ def read_trace(path):
     pan_name = next((name for name in PAN_COLUMNS if name in index), None)
     if pan_name:
         wanted.append(pan_name)
-    table = _numeric_table(path, header, [index[name] for name in wanted], wanted)
+    table = _numeric_table(path, rows, [index[name] for name in wanted], wanted)
     steps = table[:, 0]
     if np.any(steps != np.round(steps)):
         raise JudgeInputError(path, 0, "step", "expected integers")
@@ -207,36 +219,26 @@ def read_trace(path):
     return header, steps, table[:, 1], poses, pan
 
 
-def _numeric_table(path, header, columns, names):
+def _numeric_table(path, rows, columns, names):
     """The given columns of every data row as floats (F, len(columns)). Fast path: numpy's C
-    reader; any problem is then located (line, column) by reading the file again row by row."""
+    reader; any problem is then located (line, column) row by row."""
     try:
-        table = np.loadtxt(path, delimiter=",", skiprows=1, usecols=columns, ndmin=2,
-                           dtype=float, encoding="utf-8")
-        if np.all(np.isfinite(table)) and _row_count(path) == len(table):
+        table = np.loadtxt(rows, delimiter=",", usecols=columns, ndmin=2, dtype=float)
+        if np.all(np.isfinite(table)):
             return table
     except ValueError:
         pass
-    with open(path, newline="", encoding="utf-8") as f:
-        rows = list(csv.reader(f))[1:]
     for k, row in enumerate(rows):
-        if len(row) != len(header):
-            raise JudgeInputError(path, k + 2, "", "%d fields, the header has %d" %
-                                  (len(row), len(header)))
+        cells = row.split(",")
         for column, name in zip(columns, names):
             try:
-                ok = math.isfinite(float(row[column]))
+                ok = math.isfinite(float(cells[column]))
             except ValueError:
                 ok = False
             if not ok:
                 raise JudgeInputError(path, k + 2, name,
-                                      "expected a finite number, got '%s'" % row[column][:40])
+                                      "expected a finite number, got '%s'" % cells[column][:40])
     raise JudgeInputError(path, 0, "", "unreadable table")
-
-
-def _row_count(path):
-    with open(path, "rb") as f:
-        return sum(1 for line in f if line.strip()) - 1
 
 
 def initial_pose(start, body):

@@ -123,24 +123,29 @@ def judge_run(run):
         pan = np.abs(np.diff(np.concatenate([[0.0], run.pan])))
         _limit_check(reports["pan_rate"], run, pan, limit)
 
-    if n > 1:
-        chord = np.hypot(np.diff(states[:, :, 0], axis=1), np.diff(states[:, :, 1], axis=1))
-        error = np.abs(chord - body.hitch_spacing)
-        bad = error > TOL_M
-        rows = np.nonzero(bad.any(axis=1))[0]
-        if rows.size:
-            r = int(rows[0])
-            p = int(np.argmax(np.where(bad[r], error[r], -np.inf)))
-            first = at_state(r)
-            first.update({"rakes": [p, p + 1], "distance_m": float(chord[r, p]),
-                          "hitch_m": body.hitch_spacing})
-            reports["hitch"].add(int(rows.size), float(error[bad].max()), first)
-
+    _hitch_check(reports["hitch"], states, body.hitch_spacing, at_state)
     _sweep(reports["sweep_overlap"], run, states, far, a, b)
     return reports, len(states)
 
 
+def _hitch_check(report, states, hitch, describe):
+    """The rigid hitch: every neighbour's centre at chord distance `hitch` from the next."""
+    if states.shape[1] < 2:
+        return
+    chord = np.hypot(np.diff(states[:, :, 0], axis=1), np.diff(states[:, :, 1], axis=1))
+    error = np.abs(chord - hitch)
+    bad = error > TOL_M
+    rows = np.nonzero(bad.any(axis=1))[0]
+    if rows.size:
+        r = int(rows[0])
+        p = int(np.argmax(np.where(bad[r], error[r], -np.inf)))
+        first = describe(r)
+        first.update({"rakes": [p, p + 1], "distance_m": float(chord[r, p]), "hitch_m": hitch})
+        report.add(int(rows.size), float(error[bad].max()), first)
+
+
 def _limit_check(report, run, change, limit):
+    """Per-step changes (of the head heading or the pan) against their limits."""
     excess = change - limit
     bad = np.nonzero(excess > TOL_RAD)[0]
     if bad.size:

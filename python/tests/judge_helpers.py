@@ -27,9 +27,11 @@ def straight_chain(x, y, heading, rakes=6, hitch=HITCH):
                      np.full(rakes, heading)], axis=1)
 
 
-def write_run(folder, frames, start=(0.0, 0.0, 0.0), steps=None, pan=None, scenario_extra=""):
+def write_run(folder, frames, start=(0.0, 0.0, 0.0), steps=None, pan=None, scenario_extra="",
+              result_extra=None):
     """A run folder with trace.csv (one row per pose array of `frames`, (F, N, 3)),
-    result.json and scenario.yaml; returns (folder, scenario path)."""
+    result.json (plus `result_extra`'s keys) and scenario.yaml; returns (folder, scenario
+    path)."""
     frames = np.asarray(frames, dtype=float)
     count, rakes = frames.shape[0], frames.shape[1]
     steps = list(range(count)) if steps is None else list(steps)
@@ -50,6 +52,7 @@ def write_run(folder, frames, start=(0.0, 0.0, 0.0), steps=None, pan=None, scena
     result = {"outcome": "timeout", "planner": "synthetic", "scenario": "synthetic",
               "robot": {"rakes": rakes, "turn_rate": TURN_RATE},
               "task": {"start": list(start), "dt_s": DT}}
+    result.update(result_extra or {})
     with open(os.path.join(folder, "result.json"), "w") as f:
         json.dump(result, f)
     scenario = os.path.join(folder, "scenario.yaml")

@@ -222,6 +222,26 @@ def test_a_head_jumping_through_a_rake_between_frames_is_a_sweep_overlap(tmp_pat
     assert sweep["worst"] == pytest.approx(2 * A)
 
 
+def test_the_simulators_self_collision_count_is_compared_when_result_json_has_it(tmp_path):
+    clean = drive_straight(5)
+    curled = list(clean) + [clean[-1].copy()]
+    curled[-1][0] = curled[-1][4] + np.array([0.03, 0.0, 0.0])   # the head on rake 4
+    cases = [("clean-none", clean, 0, True), ("clean-some", clean, 1, False),
+             ("curled-none", curled, 0, False), ("curled-some", curled, 2, True)]
+    for name, frames, count, agree in cases:
+        folder, scenario = write_run(tmp_path / name, frames,
+                                     result_extra={"collisions_self": count})
+        result = judge(folder, scenario)
+        assert result["simulator_self_collisions"] == count
+        assert result["agrees_with_simulator"] is agree, name
+        cli = subprocess.run([sys.executable, JUDGE, str(folder), "--scenario", scenario],
+                             capture_output=True, text=True)
+        assert cli.returncode == (0 if agree and frames is clean else 1), (name, cli.stdout)
+    # Without the field (before issue 10) there is nothing to compare.
+    folder, scenario = write_run(tmp_path / "old", clean)
+    assert judge(folder, scenario)["agrees_with_simulator"] is None
+
+
 def test_the_initial_pose_is_judged_too(tmp_path):
     # The trace starts with the head turned 1 rad away from the start heading.
     chain = straight_chain(0.01, 0.0, 0.0)

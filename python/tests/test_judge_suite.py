@@ -9,7 +9,8 @@ import subprocess
 from judge_helpers import CLI, SOURCE_DIR
 
 SCRIPT = os.path.join(SOURCE_DIR, "scripts", "judge-suite.sh")
-KINDS = ("self_overlap", "adjacent_overlap", "turn_rate", "pan_rate", "hitch", "sweep_overlap")
+KINDS = ("self_overlap", "adjacent_overlap", "turn_rate", "pan_rate", "hitch", "sweep_overlap",
+         "sim_disagrees")
 
 
 def test_judge_suite_benchmarks_and_judges_quick_in_shards(tmp_path):

@@ -19,7 +19,11 @@ Usage:
                 DIR --dump DUMP_DIR` writes them)
   body_judge.py --merge REPORT.json... [--out JOINED.json]
                 (joins --traces --json reports, e.g. of several shards; prints the totals)
-Exit code: 0 when every run judged is clean, 1 when a check failed, 2 for unreadable input.
+When result.json has `collisions_self` (the simulator's own self-collision count), the judge
+also says whether it agrees: both see body contact (self, adjacent or sweep overlaps) or
+neither does.
+Exit code: 0 when every run judged is clean and agrees with the simulator, 1 when a check
+failed or they disagree, 2 for unreadable input.
 """
 import argparse
 import json
@@ -195,9 +199,24 @@ def _sweep(report, run, states, far, a, b):
                     "rakes": [int(far[p, 0]), int(far[p, 1])], "depth_m": float(first_depth[k])})
 
 
+BODY_CONTACT_KINDS = ("self_overlap", "adjacent_overlap", "sweep_overlap")
+
+
+def agrees_with_simulator(run, reports):
+    """None when result.json has no `collisions_self` (before issue 10); else whether the
+    simulator's self-collision count and the judge's body contacts say the same: both none,
+    or both some. (The sampled sweep can miss a graze the simulator's continuous test sees.)"""
+    count = run.result.get("collisions_self")
+    if count is None:
+        return None
+    return (count > 0) == any(reports[kind].frames for kind in BODY_CONTACT_KINDS)
+
+
 def summary(run, reports, states, seconds):
     """The JSON summary of one run."""
     return {
+        "simulator_self_collisions": run.result.get("collisions_self"),
+        "agrees_with_simulator": agrees_with_simulator(run, reports),
         "run": run.folder,
         "scenario": run.result.get("scenario"),
         "planner": run.result.get("planner"),
@@ -219,8 +238,11 @@ def judge_folder(folder, scenario_path):
 
 
 def format_text(result):
-    lines = ["%s: %s (%d states, %d rakes)" % (result["run"], "clean" if result["clean"] else
+    lines = ["%s: %s (%d states, %d rakes)" % (result["run"], "clean" if passed(result) else
                                                 "VIOLATIONS", result["states"], result["rakes"])]
+    if result["agrees_with_simulator"] is False:
+        lines.append("  the simulator reports %d self collisions" %
+                     result["simulator_self_collisions"])
     for kind in KINDS:
         v = result["violations"][kind]
         if v["frames"]:
@@ -250,25 +272,34 @@ def judge_traces(traces_dir, dump_dir):
     return out
 
 
+def passed(result):
+    """Clean, and not contradicting the simulator's self-collision report."""
+    return result["clean"] and result["agrees_with_simulator"] is not False
+
+
 def totals(results):
-    """{planner: {kind: runs with a violation of that kind, "runs": runs}}."""
+    """{planner: {"runs": runs, kind: runs with a violation of that kind, ...,
+    "sim_disagrees": runs where the simulator's collisions_self says otherwise}}."""
     table = {}
     for stem, result in results:
         row = table.setdefault(planner_of_stem(stem, result["planner"]),
-                               dict({"runs": 0}, **{kind: 0 for kind in KINDS}))
+                               dict({"runs": 0, "sim_disagrees": 0},
+                                    **{kind: 0 for kind in KINDS}))
         row["runs"] += 1
         for kind in KINDS:
             row[kind] += 1 if result["violations"][kind]["frames"] else 0
+        row["sim_disagrees"] += 1 if result["agrees_with_simulator"] is False else 0
     return table
 
 
 def format_totals(table):
+    columns = KINDS + ("sim_disagrees",)
     width = max([len("planner")] + [len(p) for p in table])
-    lines = [("%-*s %6s " % (width, "planner", "runs")) + " ".join("%16s" % k for k in KINDS)]
+    lines = [("%-*s %6s " % (width, "planner", "runs")) + " ".join("%16s" % k for k in columns)]
     for planner in sorted(table):
         row = table[planner]
         lines.append(("%-*s %6d " % (width, planner, row["runs"])) +
-                     " ".join("%16d" % row[k] for k in KINDS))
+                     " ".join("%16d" % row[k] for k in columns))
     return "\n".join(lines)
 
 
@@ -311,7 +342,7 @@ def main(argv=None):
                 with open(args.out, "w", encoding="utf-8") as f:
                     json.dump(joined, f, indent=1)
             for result in joined["runs"]:
-                if not result["clean"]:
+                if not passed(result):
                     print(format_text(result))
             print(format_totals(joined["totals"]))
             runs = joined["runs"]
@@ -319,7 +350,7 @@ def main(argv=None):
                   (len(runs), sum(r["states"] for r in runs), joined["seconds"],
                    sum(r["states"] for r in runs) / max(joined["seconds"], 1e-9),
                    sum(r["clean"] for r in runs)))
-            return 0 if all(r["clean"] for r in runs) else 1
+            return 0 if all(passed(r) for r in runs) else 1
         if args.traces:
             if args.run_dir or args.scenario or not args.dump:
                 parser.error("--traces needs --dump, and takes no RUN_DIR or --scenario")
@@ -332,14 +363,14 @@ def main(argv=None):
                                   "seconds": seconds}, indent=1))
             else:
                 for _, result in results:
-                    if not result["clean"]:
+                    if not passed(result):
                         print(format_text(result))
                 if args.totals:
                     print(format_totals(table))
                 states = sum(r["states"] for _, r in results)
                 print("judged %d runs, %d states in %.2f s; %d clean" %
                       (len(results), states, seconds, sum(r["clean"] for _, r in results)))
-            return 0 if all(r["clean"] for _, r in results) else 1
+            return 0 if all(passed(r) for _, r in results) else 1
         if not args.run_dir or not args.scenario:
             parser.error("give RUN_DIR and --scenario (or --traces DIR --dump DIR)")
         result = judge_folder(args.run_dir, args.scenario)
@@ -347,7 +378,7 @@ def main(argv=None):
         print("error: %s" % e, file=sys.stderr)
         return 2
     print(json.dumps(result, indent=1) if args.json else format_text(result))
-    return 0 if result["clean"] else 1
+    return 0 if passed(result) else 1
 
 
 if __name__ == "__main__":

@@ -294,6 +294,10 @@ def test_a_scenario_that_is_not_the_runs_is_refused(tmp_path):
     word.write_text("robot:\n  hitch_spacing: far\n")
     with pytest.raises(JudgeInputError, match=r"word\.yaml:2: robot\.hitch_spacing: expected a "):
         judge(folder, str(word))
+    quoted = tmp_path / "quoted.yaml"
+    quoted.write_text("robot:\n  rakes: 6\n  rake: {width: \"0.06\"}\n")
+    with pytest.raises(JudgeInputError, match=r"quoted\.yaml:3: robot\.rake\.width: expected a "):
+        judge(folder, str(quoted))
 
 
 def test_rows_with_the_wrong_field_count_and_empty_traces_are_errors(tmp_path):

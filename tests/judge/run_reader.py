@@ -86,7 +86,8 @@ def _mapping(node, path, field):
 
 
 def _number(node, path, field, low, high, low_open=True):
-    if not isinstance(node, yaml.ScalarNode) or node.tag.endswith(":bool"):
+    if not isinstance(node, yaml.ScalarNode) or node.tag.endswith(":bool") or node.style:
+        # node.style is '"' or "'" for a quoted scalar: a string, not a number.
         raise JudgeInputError(path, _line(node), field, "expected a number")
     try:
         value = float(node.value)

@@ -96,7 +96,8 @@ centibug_module(centibug_motion SOURCES
   motion/bounce.cc motion/constant_velocity.cc motion/crowd.cc motion/eth_tracks.cc
   motion/model_infos.cc motion/track_replay.cc motion/waypoints.cc)
 target_link_libraries(centibug_motion PUBLIC centibug_world)
-centibug_module(centibug_sensor SOURCES sensor/beam_faults.cc sensor/range_sensor.cc)
+centibug_module(centibug_sensor SOURCES sensor/beam_faults.cc sensor/beam_table.cc sensor/range_sensor.cc
+                sensor/self_occlusion.cc)
 target_link_libraries(centibug_sensor PUBLIC centibug_world)
 centibug_module(centibug_robot SOURCES
   robot/chain.cc robot/drive_on.cc robot/path.cc robot/rake.cc)

@@ -33,6 +33,16 @@ double Norm(Vec2 a);
 double Distance(Vec2 a, Vec2 b);
 /// Unit vector; the zero vector stays zero.
 Vec2 Normalized(Vec2 a);
+/// The unit vector of a ray direction: `a` itself when it is already unit to within
+/// kUnitTolerance in its squared norm (a beam direction from the sensor's table, so no hypot
+/// per cast), else Normalized(a). Every ray cast normalises through this, so the same ray
+/// gives the same bits whichever caster (per beam or per fan) takes it.
+inline constexpr double kUnitTolerance = 1e-14;
+inline Vec2 UnitDirection(Vec2 a) {
+  const double squared = NormSquared(a);
+  if (squared >= 1.0 - kUnitTolerance && squared <= 1.0 + kUnitTolerance) return a;
+  return Normalized(a);
+}
 /// a rotated by +90 degrees.
 constexpr Vec2 Perp(Vec2 a) { return {-a.y, a.x}; }
 Vec2 Rotated(Vec2 a, double angle_rad);

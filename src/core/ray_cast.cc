@@ -27,7 +27,7 @@ std::optional<double> RayCastSegment(const Ray& ray, const Segment& segment) {
   // An origin on the segment is a contact at 0 whatever the direction.
   if (DistancePointSegment(o, segment) <= kGeomEps) return WithinRange(0.0, ray.max_range);
   // Distances are reported in metres even if the caller's direction is not exactly unit.
-  const Vec2 d = Normalized(ray.direction);
+  const Vec2 d = UnitDirection(ray.direction);
   if (d == Vec2{}) return std::nullopt;  // a ray with no direction is only a point probe
   const Vec2 e = segment.b - segment.a;
   // Perpendicular offsets of the segment's endpoints from the ray's line.
@@ -63,7 +63,7 @@ std::optional<double> RayCastCircle(const Ray& ray, const Circle& circle) {
   const Vec2 m = ray.origin - circle.center;
   const double r = circle.radius;
   if (Norm(m) <= r + kGeomEps) return WithinRange(0.0, ray.max_range);
-  const Vec2 d = Normalized(ray.direction);
+  const Vec2 d = UnitDirection(ray.direction);
   if (d == Vec2{}) return std::nullopt;
   const double t_closest = -Dot(m, d);
   if (t_closest < 0.0) return std::nullopt;   // outside and heading away

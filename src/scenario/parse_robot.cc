@@ -61,7 +61,7 @@ ChainDef ParseRobot(const Field& robot) {
 
 RangeSensorDef ParseSensor(const Field& sensor) {
   sensor.ExpectKeys({"fov_deg", "angle_increment_deg", "range_min", "range_max", "noise_stddev",
-                     "dropout", "spurious", "pan_limit_deg"});
+                     "dropout", "spurious", "pan_limit_deg", "self_filter"});
   RangeSensorDef def;
   def.fov = DegreesOr(sensor, "fov_deg", def.fov, Between(0, false, 360, true));
   def.angle_increment = DegreesOr(sensor, "angle_increment_deg", def.angle_increment, Positive());
@@ -94,6 +94,10 @@ RangeSensorDef ParseSensor(const Field& sensor) {
                                       FormatNumber(def.spurious));
   }
   def.pan_limit = DegreesOr(sensor, "pan_limit_deg", def.pan_limit, Between(0, true, 180, true));
+  // Bool() fails naming file, line and field for anything but true/false.
+  if (const std::optional<Field> self_filter = sensor.Optional("self_filter")) {
+    def.self_filter = self_filter->Bool();
+  }
   return def;
 }
 

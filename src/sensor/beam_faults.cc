@@ -6,7 +6,9 @@
 
 namespace centibug::sensor_internal {
 
-double ApplyBeamFault(double measured, double truth, const RangeSensorDef& def, Rng& rng) {
+double ApplyBeamFault(double measured, double truth, const RangeSensorDef& def, Rng& rng,
+                      bool* faulted) {
+  if (faulted != nullptr) *faulted = true;
   const double u = rng.Uniform();
   if (u < def.dropout) return std::numeric_limits<double>::infinity();
   if (u < def.dropout + def.spurious) {
@@ -15,6 +17,7 @@ double ApplyBeamFault(double measured, double truth, const RangeSensorDef& def, 
     const double far = std::min(truth, def.range_max);
     if (far > def.range_min) return rng.Uniform(def.range_min, far);
   }
+  if (faulted != nullptr) *faulted = false;
   return measured;
 }
 

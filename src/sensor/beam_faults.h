@@ -13,7 +13,9 @@ namespace centibug::sensor_internal {
 /// the range limits (+inf = no return); `truth` the noise-free cast (+inf = nothing within
 /// range_max). One Uniform() decides the beam: below dropout it returns nothing, below
 /// dropout + spurious it returns a second Uniform() in [range_min, min(truth, range_max))
-/// (unchanged if that interval is empty), otherwise `measured`.
-double ApplyBeamFault(double measured, double truth, const RangeSensorDef& def, Rng& rng);
+/// (unchanged if that interval is empty), otherwise `measured`. `*faulted` (if given) says
+/// whether the beam was dropped or replaced, i.e. no longer reports what it hit.
+double ApplyBeamFault(double measured, double truth, const RangeSensorDef& def, Rng& rng,
+                      bool* faulted = nullptr);
 
 }  // namespace centibug::sensor_internal

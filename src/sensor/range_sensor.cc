@@ -1,4 +1,6 @@
-// The head's range sensor: one world ray cast per beam, ROS LaserScan layout.
+// The head's range sensor: one fan ray cast per scan against the world and against the
+// robot's own followers (self-occlusion), ROS LaserScan layout, then noise, faults and the
+// footprint (self) filter.
 #include "centibug/range_sensor.h"
 
 #include <algorithm>
@@ -8,11 +10,14 @@
 #include "centibug/errors.h"
 #include "centibug/world.h"
 #include "sensor/beam_faults.h"
+#include "sensor/beam_table.h"
+#include "sensor/self_occlusion.h"
 
 namespace centibug {
 namespace {
 
 constexpr double kNoReturn = std::numeric_limits<double>::infinity();
+constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
@@ -41,16 +46,30 @@ double Scan::BeamAngleWorld(std::size_t i) const {
   return angle > -kPi && angle <= kPi ? angle : WrapAngle(angle);
 }
 
-Vec2 Scan::BeamDirection(std::size_t i) const { return UnitFromAngle(BeamAngleWorld(i)); }
+Vec2 Scan::BeamDirection(std::size_t i) const {
+  return sensor_internal::RotateBy(
+      UnitFromAngle(angle_min + static_cast<double>(i) * angle_increment),
+      UnitFromAngle(sensor_pose.heading));
+}
+
+void Scan::BeamDirections(std::vector<Vec2>* directions) const {
+  const std::vector<Vec2>& layout =
+      sensor_internal::LayoutDirections(angle_min, angle_increment, ranges.size());
+  const Vec2 heading = UnitFromAngle(sensor_pose.heading);
+  directions->resize(layout.size());
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    (*directions)[i] = sensor_internal::RotateBy(layout[i], heading);
+  }
+}
 
 std::optional<Vec2> Scan::HitPoint(std::size_t i) const {
   if (!HasReturn(i)) return std::nullopt;
   // Eq. 1 of the paper: (x + d cos a, y + d sin a).
-  return sensor_pose.position + ranges[i] * UnitFromAngle(BeamAngleWorld(i));
+  return sensor_pose.position + ranges[i] * BeamDirection(i);
 }
 
 Scan Sense(const World& world, double t, const Pose2& sensor_pose, const RangeSensorDef& def,
-           Rng* rng, Rng* fault_rng) {
+           Rng* rng, Rng* fault_rng, std::span<const Polygon> own_body) {
   const bool noisy = def.noise_stddev > 0.0;
   if (noisy && rng == nullptr) {
     throw std::invalid_argument("Sense: noise_stddev > 0 needs an Rng");
@@ -69,23 +88,46 @@ Scan Sense(const World& world, double t, const Pose2& sensor_pose, const RangeSe
   scan.range_max = def.range_max;
   scan.ranges.resize(static_cast<std::size_t>(beams), kNoReturn);
   thread_local std::vector<Vec2> directions;
-  directions.resize(scan.ranges.size());
-  for (std::size_t i = 0; i < directions.size(); ++i) directions[i] = scan.BeamDirection(i);
+  scan.BeamDirections(&directions);
+  const RayFan fan{sensor_pose.position, sensor_pose.heading, scan.angle_min,
+                   scan.angle_increment, def.range_max, directions};
   // Moving obstacles placed once for the whole scan, not once per beam.
-  const World::AtTime world_at = world.At(t);
-  world_at.RayCastFan(RayFan{sensor_pose.position, sensor_pose.heading, scan.angle_min,
-                             scan.angle_increment, def.range_max, directions},
-                      scan.ranges);
-  for (double& range : scan.ranges) {
+  world.At(t).RayCastFan(fan, scan.ranges);
+  // The own followers are solid too: a beam stops at whichever it meets first.
+  thread_local std::vector<double> body_ranges;
+  thread_local std::vector<std::uint8_t> on_body;
+  const bool body = !own_body.empty();
+  if (body) {
+    body_ranges.resize(scan.ranges.size());
+    sensor_internal::CastOwnBody(fan, own_body, body_ranges);
+    on_body.assign(scan.ranges.size(), 0);
+    if (def.self_filter) scan.own_body.assign(scan.ranges.size(), 0);
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      if (body_ranges[i] < scan.ranges[i]) {
+        scan.ranges[i] = body_ranges[i];
+        on_body[i] = 1;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    double& range = scan.ranges[i];
     const double truth = range;
     if (range != kNoReturn) {
-      // Exactly one draw per beam with a return, in beam order, so a seed fixes the scan.
+      // Exactly one draw per beam with a return (the own body's included), in beam order,
+      // so a seed fixes the scan and self_filter changes no draw.
       if (noisy) range += rng->Gaussian() * def.noise_stddev;
       range = std::max(range, 0.0);
       if (range < def.range_min || range > def.range_max) range = kNoReturn;
     }
     // One draw per beam (two for a spurious one), returns or not, from the fault stream.
-    if (faults) range = sensor_internal::ApplyBeamFault(range, truth, def, *fault_rng);
+    bool faulted = false;
+    if (faults) range = sensor_internal::ApplyBeamFault(range, truth, def, *fault_rng, &faulted);
+    // The footprint filter: a beam that still reports the own body is unknown, not an
+    // obstacle (a dropped beam reports nothing, a spurious one a false echo nearer).
+    if (body && def.self_filter && on_body[i] && !faulted && range != kNoReturn) {
+      range = kUnknown;
+      scan.own_body[i] = 1;
+    }
   }
   return scan;
 }

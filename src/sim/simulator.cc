@@ -165,8 +165,13 @@ void Simulator::CheckEndOrSense() {
   // The world is real: the scan is cast from the true pose. With odometry drift the planner
   // then sees it, and its own rakes, where it believes they are.
   s.sensor_pose = s.chain.SensorPose();
+  // Beams stop on the true followers too (self-occlusion; not the head, which carries the
+  // sensor at its centre).
+  std::vector<Polygon> body;
+  body.reserve(static_cast<std::size_t>(std::max(s.chain.size() - 1, 0)));
+  for (int i = 1; i < s.chain.size(); ++i) body.push_back(s.chain.RakePolygon(i));
   observation_.scan =
-      Sense(*world_, s.t, s.sensor_pose, problem_.sensor, &s.rng, &s.fault_rng);
+      Sense(*world_, s.t, s.sensor_pose, problem_.sensor, &s.rng, &s.fault_rng, body);
   if (s.odometry) {
     for (Pose2& rake : observation_.rakes) rake = s.odometry->Observe(rake);
     observation_.scan.sensor_pose = s.odometry->Observe(s.sensor_pose);

@@ -39,7 +39,7 @@ void RayFilters::Build(const std::vector<Shape>& shapes) {
       const Vec2 e = polygon.vertices[(k + 1) % n] - a;
       const Vec2 normal{e.y, -e.x};  // outward for a CCW polygon
       planes_.push_back(
-          Plane{normal.x, normal.y, Dot(normal, a) + kFilterMargin * Norm(normal), Norm(e)});
+          Plane{normal.x, normal.y, Dot(normal, a) + kFilterMargin * Norm(normal), kGeomEps / Norm(e)});
     }
   }
 }
@@ -101,17 +101,39 @@ std::optional<double> RayFilters::ConvexRayCast(std::size_t i, const Polygon& po
   const Entry& entry = entries_[i];
   const Vec2 o = ray.origin;
   const std::size_t n = polygon.vertices.size();
+  // Each vertex's offset from the ray's line and position along it, once: RayCastSegment
+  // computes them with the same expressions for both edges that share the vertex.
+  constexpr std::size_t kMaxKept = 8;
+  double offs[kMaxKept + 1];
+  double ts[kMaxKept + 1];
+  const bool keep = n <= kMaxKept;
+  if (keep) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 v = polygon.vertices[k] - o;
+      offs[k] = Cross(d, v);
+      ts[k] = Dot(v, d);
+    }
+    offs[n] = offs[0];
+    ts[n] = ts[0];
+  }
   std::optional<double> best_edge;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2 a = polygon.vertices[k];
-    const Vec2 b = polygon.vertices[(k + 1) % n];
+    const Vec2 b = polygon.vertices[k + 1 < n ? k + 1 : 0];
     // RayCastSegment from here on; the origin is > kGeomEps from every edge and d != 0.
     std::optional<double> hit;
     const Vec2 e = b - a;
-    const double off_a = Cross(d, a - o);
-    const double off_b = Cross(d, b - o);
-    const double ta = Dot(a - o, d);
-    const double tb = Dot(b - o, d);
+    const double off_a = keep ? offs[k] : Cross(d, a - o);
+    const double off_b = keep ? offs[k + 1] : Cross(d, b - o);
+    // Both ends on one side of the ray's line, each by more than twice the grazing
+    // tolerance: the line crosses the edge's line more than kGeomEps beyond an end, so
+    // RayCastSegment finds nothing here (no u within tolerance, no grazing end).
+    if ((off_a > 2.0 * kGeomEps && off_b > 2.0 * kGeomEps) ||
+        (off_a < -2.0 * kGeomEps && off_b < -2.0 * kGeomEps)) {
+      continue;
+    }
+    const double ta = keep ? ts[k] : Dot(a - o, d);
+    const double tb = keep ? ts[k + 1] : Dot(b - o, d);
     if (std::abs(off_a) <= kGeomEps && std::abs(off_b) <= kGeomEps) {
       if (std::max(ta, tb) < -kGeomEps) continue;
       hit = WithinRange(std::max(std::min(ta, tb), 0.0), ray.max_range);
@@ -120,10 +142,13 @@ std::optional<double> RayFilters::ConvexRayCast(std::size_t i, const Polygon& po
       const double denom = Cross(d, e);
       if (denom != 0.0) {
         const Vec2 ao = a - o;
-        const double t = Cross(ao, e) / denom;
-        const double u = Cross(ao, d) / denom;
-        const double u_tol = kGeomEps / planes_[entry.first + k].edge_length;
-        if (u >= -u_tol && u <= 1.0 + u_tol && t >= -kGeomEps) best = t;
+        // Cross(ao, d) is -Cross(d, ao) = -off_a bit for bit (the same two products).
+        const double u = -off_a / denom;
+        const double u_tol = planes_[entry.first + k].u_tolerance;
+        if (u >= -u_tol && u <= 1.0 + u_tol) {
+          const double t = Cross(ao, e) / denom;
+          if (t >= -kGeomEps) best = t;
+        }
       }
       if (std::abs(off_a) <= kGeomEps && ta >= 0.0 && (!best || ta < *best)) best = ta;
       if (std::abs(off_b) <= kGeomEps && tb >= 0.0 && (!best || tb < *best)) best = tb;

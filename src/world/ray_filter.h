@@ -26,7 +26,7 @@ class RayFilters {
   Bound EntryBound(std::size_t i, Vec2 o, Vec2 d, double limit) const;
 
   /// RayCastPolygon(ray, polygon) for shape i, a convex polygon whose Bound had
-  /// origin_clear; `d` must be Normalized(ray.direction). The same operations as core's
+  /// origin_clear; `d` must be UnitDirection(ray.direction). The same operations as core's
   /// RayCastSegment per edge (bit-identical results, checked by spatial_index_test), minus
   /// the tests an origin away from the polygon makes moot, and with the edge lengths kept.
   std::optional<double> ConvexRayCast(std::size_t i, const Polygon& polygon, const Ray& ray,
@@ -41,7 +41,7 @@ class RayFilters {
   };
   struct Plane {  // inside (grown by the margin): n . x <= c
     double nx, ny, c;
-    double edge_length;  // Norm of the edge, as RayCastSegment computes it
+    double u_tolerance;  // kGeomEps / Norm(edge), as RayCastSegment computes it per cast
   };
   std::vector<Entry> entries_;
   std::vector<Plane> planes_;

@@ -237,7 +237,7 @@ std::optional<double> World::RayCastFixed(Ray* limited) const {
   // walking the grid cells nearest first and stopping past the best hit gives the answer of
   // a test of every shape.
   // The walk and the filter only need a direction within rounding of unit length; the
-  // exact cast needs Normalized(direction) itself, computed only if a shape gets that far.
+  // exact cast needs UnitDirection(direction) itself, computed only if a shape gets that far.
   Ray walk = *limited;
   const double length2 = NormSquared(walk.direction);
   if (!(std::abs(length2 - 1.0) < 1e-12)) walk.direction = Normalized(walk.direction);
@@ -265,7 +265,7 @@ std::optional<double> World::RayCastFixed(Ray* limited) const {
       const std::size_t k = static_cast<std::size_t>(clear ? -1 - tagged : tagged);
       if (!RayHitsBox(*limited, static_bounds_[k])) continue;
       if (clear) {
-        if (!exact_direction) exact_direction = Normalized(limited->direction);
+        if (!exact_direction) exact_direction = UnitDirection(limited->direction);
         consider(cache.filters.ConvexRayCast(k, std::get<Polygon>(static_shapes_[k]), *limited,
                                              *exact_direction));
       } else {
@@ -402,7 +402,7 @@ void World::AtTime::RayCastFan(const RayFan& fan, std::span<double> ranges) cons
       const Ray ray{o, d, has_best ? best : fan.max_range};
       const std::optional<double> hit =
           bound.origin_clear
-              ? cache.filters.ConvexRayCast(k, std::get<Polygon>(shape), ray, Normalized(d))
+              ? cache.filters.ConvexRayCast(k, std::get<Polygon>(shape), ray, UnitDirection(d))
               : RayCastShape(ray, shape);
       if (hit && *hit < best) best = *hit;
     }

@@ -71,10 +71,9 @@ namespace {
 constexpr double kLineTolerance = 0.005;         // [m]
 constexpr double kLineTolerancePerMetre = 0.005;  // [m/m] range noise and rounding
 
-// The world unit vector of every beam of the last scan layout seen on this thread, built
-// beam by beam as asked for: UnitFromAngle(Scan::BeamAngleWorld(i)) depends only on the
-// sensor heading, angle_min, angle_increment and i, and a chain that drives straight keeps its
-// heading for many scans, so most scans reuse the sines and cosines of the one before.
+// The world unit vector of every beam of the last scan seen on this thread (Scan::
+// BeamDirections: the layout's table rotated by the heading, the bits of Scan::BeamDirection).
+// A chain that drives straight keeps its heading for many scans, so most scans reuse them.
 class BeamDirections {
  public:
   const Vec2& operator()(const Scan& scan, std::size_t i) {
@@ -82,12 +81,7 @@ class BeamDirections {
       heading_ = Bits(scan.sensor_pose.heading);
       angle_min_ = Bits(scan.angle_min);
       increment_ = Bits(scan.angle_increment);
-      directions_.assign(scan.size(), Vec2{});
-      known_.assign(scan.size(), 0);
-    }
-    if (!known_[i]) {
-      directions_[i] = UnitFromAngle(scan.BeamAngleWorld(i));
-      known_[i] = 1;
+      scan.BeamDirections(&directions_);
     }
     return directions_[i];
   }
@@ -103,7 +97,6 @@ class BeamDirections {
   std::uint64_t angle_min_ = 0;
   std::uint64_t increment_ = 0;
   std::vector<Vec2> directions_;
-  std::vector<unsigned char> known_;
 };
 
 // Per thread: the beam directions, and the hit-point cache of the scan being read (kept to
@@ -137,7 +130,7 @@ class FeatureReader {
     known_.assign(scan.size(), 0);
   }
 
-  // Scan::HitPoint(i), bit for bit: position + range * UnitFromAngle(BeamAngleWorld(i)).
+  // Scan::HitPoint(i), bit for bit: position + range * BeamDirection(i).
   Vec2 Point(std::size_t i) const {
     if (!known_[i]) {
       points_[i] = scan_.sensor_pose.position + scan_.ranges[i] * directions_(scan_, i);

@@ -1,6 +1,10 @@
 // One 181-beam scan: centibug (World + spatial index, Sense) against Box2D 2.4
 // (b2World::RayCast, closest-hit callback, one call per beam, one static body per
 // rectangle) on the same seeded rectangle fields; and centibug on the largest MovingAI maps.
+// The *Self cases add self-occlusion (issue 10): the robot's own 5 followers (default rakes,
+// chain straight behind the head, sensor panned 90 degrees left, so that beams 143..180
+// stop on rake 1). centibug casts them in Sense; Box2D gets them as 5 static bodies of a
+// second, small b2World per pose, cast after the field with the same clipping callback.
 //
 // Before timing, every case checks that both engines return the same ranges (hit or miss
 // alike, and within 1e-5 of the sensor's range: Box2D computes in single precision).
@@ -17,6 +21,7 @@
 #include "bench_worlds.h"
 #include "centibug/occupancy_grid.h"
 #include "centibug/range_sensor.h"
+#include "centibug/robot.h"
 #include "centibug/world.h"
 
 namespace centibug {
@@ -40,6 +45,10 @@ class ClosestHit : public b2RayCastCallback {
     hit_ = false;
     fraction_ = 1.0f;
   }
+  void Report(float fraction) {
+    hit_ = true;
+    fraction_ = fraction;
+  }
   bool hit() const { return hit_; }
   float fraction() const { return fraction_; }
 
@@ -50,7 +59,7 @@ class ClosestHit : public b2RayCastCallback {
 
 // One Box2D scan with the beams of Sense(); +inf for no return, as in centibug's Scan.
 void Box2dScan(const b2World& world, const Pose2& pose, const RangeSensorDef& def,
-               std::vector<double>* ranges) {
+               std::vector<double>* ranges, const b2World* body = nullptr) {
   const int beams = BeamCount(def);
   ranges->assign(static_cast<std::size_t>(beams), std::numeric_limits<double>::infinity());
   const double angle_min = -0.5 * def.fov;
@@ -62,6 +71,15 @@ void Box2dScan(const b2World& world, const Pose2& pose, const RangeSensorDef& de
                     static_cast<float>(pose.position.y + def.range_max * std::sin(angle)));
     callback.Clear();
     world.RayCast(&callback, p1, p2);
+    if (body != nullptr) {
+      // Only what is nearer than the field's hit: the callback's fraction clips the ray.
+      const b2Vec2 clipped = p1 + callback.fraction() * (p2 - p1);
+      const float before = callback.fraction();
+      ClosestHit own;
+      own.Clear();
+      body->RayCast(&own, p1, clipped);
+      if (own.hit()) callback.Report(own.fraction() * before);
+    }
     if (callback.hit()) {
       (*ranges)[static_cast<std::size_t>(i)] =
           static_cast<double>(callback.fraction()) * def.range_max;
@@ -69,9 +87,9 @@ void Box2dScan(const b2World& world, const Pose2& pose, const RangeSensorDef& de
   }
 }
 
-std::unique_ptr<b2World> Box2dWorldOf(const bench_worlds::RectField& field) {
+std::unique_ptr<b2World> Box2dWorldOf(const std::vector<Polygon>& rects) {
   auto world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
-  for (const Polygon& rect : field.rects) {
+  for (const Polygon& rect : rects) {
     b2BodyDef body_def;
     body_def.type = b2_staticBody;
     b2Body* body = world->CreateBody(&body_def);
@@ -87,25 +105,49 @@ std::unique_ptr<b2World> Box2dWorldOf(const bench_worlds::RectField& field) {
   return world;
 }
 
+// The robot's followers (rakes 1..5 of the default chain) for a sensor at `sensor`, panned
+// 90 degrees left of a straight chain: the head heading is the sensor heading - 90 deg.
+std::vector<Polygon> OwnBodyAt(const Pose2& sensor) {
+  const ChainDef def;
+  const Pose2 head{sensor.position, sensor.heading - 0.5 * kPi};
+  const Chain chain(def, head);
+  std::vector<Polygon> body;
+  for (int i = 1; i < chain.size(); ++i) body.push_back(chain.RakePolygon(i));
+  return body;
+}
+
 // The worlds of one K, built once per process and shared by both engines' cases.
 struct RectCase {
   bench_worlds::RectField field;
   World world;
   std::unique_ptr<b2World> box2d;
   std::vector<Pose2> poses;
+  std::vector<std::vector<Polygon>> bodies;             // per pose, for the *Self cases
+  std::vector<std::unique_ptr<b2World>> box2d_bodies;   // the same, as small b2Worlds
   std::string disagreement;  // empty when the engines agree on every beam of every pose
   double max_difference = 0.0;
   double hit_fraction = 0.0;
+  double body_fraction = 0.0;  // beams that stop on the own body (the *Self cases)
 };
 
-std::string CheckAgreement(RectCase* c) {
-  const RangeSensorDef def = Sensor();
+// Ranges of the *Self cases as a plain number per beam: Sense reports body beams as NaN
+// (self_filter), so the agreement check asks for ordinary returns (self_filter off).
+RangeSensorDef SelfSensor() {
+  RangeSensorDef def = Sensor();
+  def.self_filter = false;
+  return def;
+}
+
+std::string CheckAgreement(RectCase* c, bool self) {
+  const RangeSensorDef def = self ? SelfSensor() : Sensor();
   std::vector<double> theirs;
   int hits = 0;
   int beams = 0;
-  for (const Pose2& pose : c->poses) {
-    const Scan ours = Sense(c->world, 0.0, pose, def, nullptr);
-    Box2dScan(*c->box2d, pose, def, &theirs);
+  for (std::size_t p = 0; p < c->poses.size(); ++p) {
+    const Pose2& pose = c->poses[p];
+    const Scan ours = self ? Sense(c->world, 0.0, pose, def, nullptr, nullptr, c->bodies[p])
+                           : Sense(c->world, 0.0, pose, def, nullptr);
+    Box2dScan(*c->box2d, pose, def, &theirs, self ? c->box2d_bodies[p].get() : nullptr);
     for (std::size_t i = 0; i < ours.size(); ++i) {
       ++beams;
       const double a = ours.ranges[i];
@@ -126,8 +168,20 @@ std::string CheckAgreement(RectCase* c) {
       }
     }
   }
-  c->hit_fraction = beams > 0 ? static_cast<double>(hits) / beams : 0.0;
+  if (!self) c->hit_fraction = beams > 0 ? static_cast<double>(hits) / beams : 0.0;
   return "";
+}
+
+// Beams of the *Self cases that stop on the body (self_filter on: NaN and flagged).
+double BodyFraction(const RectCase& c) {
+  int body = 0;
+  int beams = 0;
+  for (std::size_t p = 0; p < c.poses.size(); ++p) {
+    const Scan scan = Sense(c.world, 0.0, c.poses[p], Sensor(), nullptr, nullptr, c.bodies[p]);
+    for (std::size_t i = 0; i < scan.size(); ++i) body += scan.OwnBody(i) ? 1 : 0;
+    beams += static_cast<int>(scan.size());
+  }
+  return beams > 0 ? static_cast<double>(body) / beams : 0.0;
 }
 
 RectCase& RectCaseFor(int count) {
@@ -137,18 +191,28 @@ RectCase& RectCaseFor(int count) {
     c = std::make_unique<RectCase>();
     c->field = bench_worlds::MakeRectField(count, 20240501u + static_cast<std::uint64_t>(count));
     c->world = bench_worlds::WorldOf(c->field);
-    c->box2d = Box2dWorldOf(c->field);
+    c->box2d = Box2dWorldOf(c->field.rects);
     c->poses = bench_worlds::FreePoses(c->world, kPoses,
                                        std::min(kPoseRadius, 0.8 * c->field.half_side), 7);
-    c->disagreement = CheckAgreement(c.get());
+    for (const Pose2& pose : c->poses) {
+      c->bodies.push_back(OwnBodyAt(pose));
+      c->box2d_bodies.push_back(Box2dWorldOf(c->bodies.back()));
+    }
+    c->disagreement = CheckAgreement(c.get(), false);
+    if (c->disagreement.empty()) {
+      const std::string self = CheckAgreement(c.get(), true);
+      if (!self.empty()) c->disagreement = "with the own body: " + self;
+    }
+    c->body_fraction = BodyFraction(*c);
   }
   return *c;
 }
 
-void SetCaseCounters(benchmark::State& state, const RectCase& c) {
+void SetCaseCounters(benchmark::State& state, const RectCase& c, bool self = false) {
   state.counters["rects"] = static_cast<double>(c.field.rects.size());
   state.counters["hit_fraction"] = c.hit_fraction;
   state.counters["max_diff_m"] = c.max_difference;
+  if (self) state.counters["body_fraction"] = c.body_fraction;
 }
 
 void BM_ScanRects_Centibug(benchmark::State& state) {
@@ -180,6 +244,40 @@ void BM_ScanRects_Box2d(benchmark::State& state) {
     benchmark::DoNotOptimize(ranges.data());
   }
   SetCaseCounters(state, c);
+}
+
+// With self-occlusion: the default sensor (self_filter on) and the robot's own followers.
+void BM_ScanRects_CentibugSelf(benchmark::State& state) {
+  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
+  if (!c.disagreement.empty()) {
+    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
+    return;
+  }
+  const RangeSensorDef def = Sensor();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t p = k++ % c.poses.size();
+    Scan scan = Sense(c.world, 0.0, c.poses[p], def, nullptr, nullptr, c.bodies[p]);
+    benchmark::DoNotOptimize(scan.ranges.data());
+  }
+  SetCaseCounters(state, c, true);
+}
+
+void BM_ScanRects_Box2dSelf(benchmark::State& state) {
+  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
+  if (!c.disagreement.empty()) {
+    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
+    return;
+  }
+  const RangeSensorDef def = Sensor();
+  std::vector<double> ranges;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t p = k++ % c.poses.size();
+    Box2dScan(*c.box2d, c.poses[p], def, &ranges, c.box2d_bodies[p].get());
+    benchmark::DoNotOptimize(ranges.data());
+  }
+  SetCaseCounters(state, c, true);
 }
 
 // What every scan cost before the index: each beam tests every rectangle's box, then the
@@ -223,6 +321,20 @@ BENCHMARK(BM_ScanRects_Centibug)
     ->Arg(100000)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScanRects_Box2d)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScanRects_CentibugSelf)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScanRects_Box2dSelf)
     ->Arg(10)
     ->Arg(100)
     ->Arg(1000)

@@ -23,6 +23,7 @@ def observation_dict(observation):
         "time": observation.time,
         "rakes": observation.rakes,
         "ranges": observation.ranges,
+        "own_body": observation.own_body,
         "angle_min": observation.angle_min,
         "angle_increment": observation.angle_increment,
         "range_max": observation.range_max,

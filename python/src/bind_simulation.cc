@@ -143,7 +143,19 @@ void BindTypes(py::module_& m) {
       .def_readonly("sensor_pan", &Observation::sensor_pan)
       .def_property_readonly("ranges",
                              [](const Observation& o) { return DoubleArray(o.scan.ranges); },
-                             "(B,) ranges in LaserScan layout (beam 0 on the right); inf = none")
+                             "(B,) ranges in LaserScan layout (beam 0 on the right); inf = none, "
+                             "nan = unknown (own body with sensor.self_filter)")
+      .def_property_readonly(
+          "own_body",
+          [](const Observation& o) {
+            py::array_t<bool> mask(static_cast<py::ssize_t>(o.scan.size()));
+            auto out = mask.mutable_unchecked<1>();
+            for (std::size_t i = 0; i < o.scan.size(); ++i) {
+              out(static_cast<py::ssize_t>(i)) = o.scan.OwnBody(i);
+            }
+            return mask;
+          },
+          "(B,) bool: the beam's return was the robot's own body (reported as nan)")
       .def_property_readonly("angle_min", [](const Observation& o) { return o.scan.angle_min; })
       .def_property_readonly("angle_increment",
                              [](const Observation& o) { return o.scan.angle_increment; })
@@ -175,7 +187,8 @@ void BindTypes(py::module_& m) {
                              [](const Problem& p) { return VirtualRadius(p.chain.rake); })
       .def_property_readonly("fov", [](const Problem& p) { return p.sensor.fov; })
       .def_property_readonly("range_max", [](const Problem& p) { return p.sensor.range_max; })
-      .def_property_readonly("pan_limit", [](const Problem& p) { return p.sensor.pan_limit; });
+      .def_property_readonly("pan_limit", [](const Problem& p) { return p.sensor.pan_limit; })
+      .def_property_readonly("self_filter", [](const Problem& p) { return p.sensor.self_filter; });
 }
 
 }  // namespace

@@ -184,6 +184,23 @@ def test_env_takes_decisions_from_outside():
     assert terminated and info["outcome"] == "stuck" and info["reason"] == "enough"
 
 
+def test_a_panned_sensor_sees_its_own_tail_as_own_body():
+    # Panned 90 degrees left of the straight chain, the last beams stop on rake 1: reported as
+    # nan and flagged (sensor.self_filter, on by default).
+    env = centibug.Env(scenario("open_field"))
+    observation, _ = env.reset()
+    assert not observation["own_body"].any()
+    pan = centibug.Decision(centibug.CommandType.pan, np.pi / 2)
+    for _ in range(40):
+        observation, _, terminated, truncated, _ = env.step(pan)
+        assert not terminated and not truncated
+    assert observation["sensor_pan"] == pytest.approx(np.pi / 2)
+    mask = observation["own_body"]
+    assert mask.shape == (181,) and mask[-1] and not mask[0]
+    assert np.isnan(observation["ranges"][mask]).all()
+    assert not np.isnan(observation["ranges"][~mask]).any()
+
+
 def test_validate_and_write_outputs(tmp_path):
     assert centibug.validate(os.path.join(SCENARIOS, "figure12.yaml")).name == "figure12"
     result = centibug.run(centibug.default_scenario())

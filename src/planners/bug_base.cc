@@ -113,7 +113,9 @@ bool BoundaryBugBase::NoProgress(Vec2 head, double time) {
   return time - anchor_time_ > kMaxTimeInPlace;
 }
 
-Decision BoundaryBugBase::Step(const Observation& observation) {
+Decision BoundaryBugBase::Step(const Observation& raw) {
+  // Everything below sees the scan with the own body filtered out (own_body_filter.h).
+  const Observation& observation = own_body_.Apply(raw, problem_);
   seen_.Add(observation.scan);
   const Vec2 head = Head(observation);
   overlay_.d_min = ToGoal(head);
@@ -246,7 +248,9 @@ double BoundaryBugBase::SensedFreeRange(const Observation& observation, double d
   const double index = std::round((bearing - scan.angle_min) / scan.angle_increment);
   const auto beam =
       static_cast<std::size_t>(std::clamp(index, 0.0, static_cast<double>(scan.size() - 1)));
-  const double beam_range = scan.HasReturn(beam) ? scan.ranges[beam] : scan.range_max;
+  // +inf: nothing within range_max; NaN (the own body): unknown, so not known to be free.
+  const double raw = scan.ranges[beam];
+  const double beam_range = std::isnan(raw) ? 0.0 : scan.HasReturn(beam) ? raw : scan.range_max;
   const double free =
       seen_.FreeRange(Head(observation), UnitFromAngle(direction), clearance_, scan.range_max);
   return std::min(free, beam_range);

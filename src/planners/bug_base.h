@@ -10,6 +10,7 @@
 
 #include "centibug/planner.h"
 #include "planners/common/boundary_follow.h"
+#include "planners/common/own_body_filter.h"
 
 namespace centibug::planners {
 
@@ -98,6 +99,7 @@ class BoundaryBugBase : public Planner {
 
   BugParams params_;
   Problem problem_;
+  OwnBodyFilter own_body_;  ///< returns on the own followers are unknown (issue 10)
   double radius_ = 0.0;     ///< [m] r
   double clearance_ = 0.0;  ///< [m] c
   SeenPoints seen_;

@@ -59,7 +59,9 @@ std::size_t DecisionEngine::Here(const Observation& observation) {
   return CurrentWaypoint(observation, &waypoints_);
 }
 
-Decision DecisionEngine::Step(const Observation& observation) {
+Decision DecisionEngine::Step(const Observation& raw) {
+  // Every rule sees the scan with the own body filtered out (own_body_filter.h).
+  const Observation& observation = own_body_.Apply(raw, problem_);
   Perceive(observation);
   const bool at_goal = HeadAtGoal(observation, problem_, &overlay_);
   if (std::holds_alternative<Finished>(mode_)) return FinalDecision();

@@ -24,6 +24,7 @@
 
 #include "centibug/planner.h"
 #include "planners/common/corridor.h"
+#include "planners/common/own_body_filter.h"
 #include "planners/common/scan_features.h"
 #include "planners/common/steering.h"
 
@@ -187,6 +188,7 @@ class DecisionEngine : public Planner {
   std::string TransitionTrail() const;
 
   Problem problem_;
+  OwnBodyFilter own_body_;  ///< returns on the own followers are unknown (issue 10)
   SteerParams steer_;
   double creep_limit_ = 0.0;  ///< [m] creep after which a target is given up
   std::vector<Waypoint> waypoints_;

@@ -176,6 +176,9 @@ class FeatureReader {
   // Whether the beam next to a cluster end (index `outside`) leaves that end open: it
   // returns nothing, or something farther by more than delta_d.
   bool OpensAt(std::size_t end, std::size_t outside) const {
+    // Unknown (NaN: the own body, or a return the scan filter could not confirm) is neither
+    // an obstacle nor free space: it opens no way round.
+    if (std::isnan(scan_.ranges[outside])) return false;
     if (!scan_.HasReturn(outside)) return true;
     return scan_.ranges[outside] > scan_.ranges[end] && Jump(end, outside);
   }

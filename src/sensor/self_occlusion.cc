@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace centibug::sensor_internal {
@@ -12,6 +13,56 @@ namespace {
 // Grows each bounding circle far beyond kGeomEps (the exact cast's grazing tolerance) and
 // the rounding of the beam angles, so the angular cull never drops a beam that touches.
 constexpr double kCullMargin = 1e-6;  // [m]
+// Rakes are rectangles; a body polygon with more vertices falls back to core's ray cast.
+constexpr std::size_t kMaxBodyVertices = 8;
+
+// A convex polygon as half-planes n . x <= c (outward normals), with n . origin folded in:
+// the ray o + t d is inside plane k where t (n_k . d) <= slack_k = c_k - n_k . o.
+struct HalfPlanes {
+  struct Plane {
+    double nx, ny;
+    double slack;  // c - n . o: >= 0 when the origin is inside this plane
+  };
+  Plane planes[kMaxBodyVertices];
+  std::size_t count = 0;
+  bool origin_inside = true;
+};
+
+HalfPlanes PlanesOf(const Polygon& polygon, Vec2 origin) {
+  HalfPlanes h;
+  const std::size_t n = polygon.vertices.size();
+  const double orientation = SignedArea(polygon) >= 0.0 ? 1.0 : -1.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 a = polygon.vertices[k];
+    const Vec2 e = polygon.vertices[k + 1 < n ? k + 1 : 0] - a;
+    const Vec2 normal{orientation * e.y, -orientation * e.x};
+    const double slack = Dot(normal, a - origin);
+    h.planes[h.count++] = {normal.x, normal.y, slack};
+    h.origin_inside = h.origin_inside && slack >= 0.0;
+  }
+  return h;
+}
+
+// Where the ray (unit d) first enters the convex polygon within max_range (Cyrus-Beck
+// clipping; exact up to rounding: t = slack / (n . d) is the distance along a unit d).
+std::optional<double> EntryDistance(const HalfPlanes& h, Vec2 d, double max_range) {
+  if (h.origin_inside) return 0.0;
+  double t_enter = 0.0;
+  double t_exit = max_range;
+  for (std::size_t k = 0; k < h.count; ++k) {
+    const HalfPlanes::Plane& p = h.planes[k];
+    const double den = p.nx * d.x + p.ny * d.y;
+    if (den == 0.0) {
+      if (p.slack < 0.0) return std::nullopt;  // parallel and outside
+    } else if (den > 0.0) {
+      t_exit = std::min(t_exit, p.slack / den);  // heading out through this plane
+    } else {
+      t_enter = std::max(t_enter, p.slack / den);  // heading in through it
+    }
+    if (t_enter > t_exit) return std::nullopt;
+  }
+  return t_enter;
+}
 
 // Centre and radius of a circle holding every vertex of `polygon`.
 Circle BoundingCircle(const Polygon& polygon) {
@@ -33,10 +84,13 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
   const int last = static_cast<int>(n) - 1;
   const double period = 2.0 * kPi / fan.angle_increment;  // beams per full turn
   const auto cast = [&](const Polygon& polygon, int first, int final_beam) {
+    const bool convex = polygon.vertices.size() <= kMaxBodyVertices && IsConvex(polygon);
+    const HalfPlanes planes = convex ? PlanesOf(polygon, fan.origin) : HalfPlanes{};
     for (int b = first; b <= final_beam; ++b) {
       const std::size_t i = static_cast<std::size_t>(b);
       const std::optional<double> hit =
-          RayCastPolygon(Ray{fan.origin, fan.directions[i], fan.max_range}, polygon);
+          convex ? EntryDistance(planes, UnitDirection(fan.directions[i]), fan.max_range)
+                 : RayCastPolygon(Ray{fan.origin, fan.directions[i], fan.max_range}, polygon);
       if (hit && *hit < body_ranges[i]) body_ranges[i] = *hit;
     }
   };

@@ -109,6 +109,8 @@ Scan Sense(const World& world, double t, const Pose2& sensor_pose, const RangeSe
       }
     }
   }
+  // Noise-free, fault-free and bodiless, the fan's ranges (within [0, range_max]) are the scan.
+  if (!noisy && !faults && !body && !(def.range_min > 0.0)) return scan;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     double& range = scan.ranges[i];
     const double truth = range;

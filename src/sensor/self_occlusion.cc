@@ -69,9 +69,9 @@ Circle BoundingCircle(const Polygon& polygon) {
   Vec2 centre{};
   for (const Vec2& v : polygon.vertices) centre = centre + v;
   centre = centre / static_cast<double>(polygon.vertices.size());
-  double radius = 0.0;
-  for (const Vec2& v : polygon.vertices) radius = std::max(radius, Distance(v, centre));
-  return {centre, radius + kCullMargin};
+  double radius2 = 0.0;
+  for (const Vec2& v : polygon.vertices) radius2 = std::max(radius2, NormSquared(v - centre));
+  return {centre, std::sqrt(radius2) + kCullMargin};
 }
 
 }  // namespace
@@ -98,7 +98,7 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
     if (polygon.vertices.empty()) continue;
     const Circle bound = BoundingCircle(polygon);
     const Vec2 v = bound.center - fan.origin;
-    const double dist = Norm(v);
+    const double dist = std::sqrt(NormSquared(v));
     if (dist - bound.radius > fan.max_range) continue;
     if (dist <= bound.radius || !(fan.angle_increment > 0.0)) {
       cast(polygon, 0, last);

@@ -94,23 +94,27 @@ Scan Sense(const World& world, double t, const Pose2& sensor_pose, const RangeSe
   // Moving obstacles placed once for the whole scan, not once per beam.
   world.At(t).RayCastFan(fan, scan.ranges);
   // The own followers are solid too: a beam stops at whichever it meets first.
-  thread_local std::vector<double> body_ranges;
   thread_local std::vector<std::uint8_t> on_body;
   const bool body = !own_body.empty();
   if (body) {
-    body_ranges.resize(scan.ranges.size());
-    sensor_internal::CastOwnBody(fan, own_body, body_ranges);
     on_body.assign(scan.ranges.size(), 0);
+    sensor_internal::CastOwnBody(fan, own_body, scan.ranges, on_body);
     if (def.self_filter) scan.own_body.assign(scan.ranges.size(), 0);
-    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-      if (body_ranges[i] < scan.ranges[i]) {
-        scan.ranges[i] = body_ranges[i];
-        on_body[i] = 1;
+  }
+  const std::vector<std::uint8_t>& hit_body = on_body;
+  // Noise-free and fault-free, the cast ranges (within [0, range_max]) are the scan, and the
+  // footprint filter only marks the body's beams.
+  if (!noisy && !faults && !(def.range_min > 0.0)) {
+    if (body && def.self_filter) {
+      for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+        if (hit_body[i] && scan.ranges[i] != kNoReturn) {
+          scan.ranges[i] = kUnknown;
+          scan.own_body[i] = 1;
+        }
       }
     }
+    return scan;
   }
-  // Noise-free, fault-free and bodiless, the fan's ranges (within [0, range_max]) are the scan.
-  if (!noisy && !faults && !body && !(def.range_min > 0.0)) return scan;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     double& range = scan.ranges[i];
     const double truth = range;
@@ -126,7 +130,7 @@ Scan Sense(const World& world, double t, const Pose2& sensor_pose, const RangeSe
     if (faults) range = sensor_internal::ApplyBeamFault(range, truth, def, *fault_rng, &faulted);
     // The footprint filter: a beam that still reports the own body is unknown, not an
     // obstacle (a dropped beam reports nothing, a spurious one a false echo nearer).
-    if (body && def.self_filter && on_body[i] && !faulted && range != kNoReturn) {
+    if (body && def.self_filter && hit_body[i] && !faulted && range != kNoReturn) {
       range = kUnknown;
       scan.own_body[i] = 1;
     }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 namespace centibug::sensor_internal {
 namespace {
@@ -76,35 +77,58 @@ Circle BoundingCircle(const Polygon& polygon) {
 
 }  // namespace
 
-void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> body_ranges) {
+void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> ranges,
+                 std::span<std::uint8_t> on_body) {
   const std::size_t n = fan.directions.size();
-  if (body_ranges.size() != n) throw std::invalid_argument("CastOwnBody: ranges.size() != beams");
-  std::fill(body_ranges.begin(), body_ranges.end(), std::numeric_limits<double>::infinity());
+  if (ranges.size() != n || on_body.size() != n) {
+    throw std::invalid_argument("CastOwnBody: ranges or on_body size != beams");
+  }
   if (n == 0) return;
+  // Nearest rake first: in a straight chain the followers behind rake 1 are hidden by it,
+  // and a beam whose range is already nearer than a rake's bounding circle skips that rake.
+  struct Target {
+    double near;
+    std::size_t index;
+    Circle bound;
+  };
+  thread_local std::vector<Target> targets;
+  targets.clear();
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    if (body[k].vertices.empty()) continue;
+    const Circle bound = BoundingCircle(body[k]);
+    const double dist = std::sqrt(NormSquared(bound.center - fan.origin));
+    if (dist - bound.radius > fan.max_range) continue;
+    targets.push_back(Target{std::max(dist - bound.radius, 0.0), k, bound});
+  }
+  std::sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) {
+    return a.near != b.near ? a.near < b.near : a.index < b.index;
+  });
   const int last = static_cast<int>(n) - 1;
   const double period = 2.0 * kPi / fan.angle_increment;  // beams per full turn
-  const auto cast = [&](const Polygon& polygon, int first, int final_beam) {
+  for (const Target& target : targets) {
+    const Polygon& polygon = body[target.index];
     const bool convex = polygon.vertices.size() <= kMaxBodyVertices && IsConvex(polygon);
     const HalfPlanes planes = convex ? PlanesOf(polygon, fan.origin) : HalfPlanes{};
-    for (int b = first; b <= final_beam; ++b) {
-      const std::size_t i = static_cast<std::size_t>(b);
-      const std::optional<double> hit =
-          convex ? EntryDistance(planes, UnitDirection(fan.directions[i]), fan.max_range)
-                 : RayCastPolygon(Ray{fan.origin, fan.directions[i], fan.max_range}, polygon);
-      if (hit && *hit < body_ranges[i]) body_ranges[i] = *hit;
-    }
-  };
-  for (const Polygon& polygon : body) {
-    if (polygon.vertices.empty()) continue;
-    const Circle bound = BoundingCircle(polygon);
-    const Vec2 v = bound.center - fan.origin;
+    const auto cast = [&](int first, int final_beam) {
+      for (int b = first; b <= final_beam; ++b) {
+        const std::size_t i = static_cast<std::size_t>(b);
+        if (!(target.near < ranges[i])) continue;  // something nearer already
+        const std::optional<double> hit =
+            convex ? EntryDistance(planes, UnitDirection(fan.directions[i]), fan.max_range)
+                   : RayCastPolygon(Ray{fan.origin, fan.directions[i], fan.max_range}, polygon);
+        if (hit && *hit < ranges[i]) {
+          ranges[i] = *hit;
+          on_body[i] = 1;
+        }
+      }
+    };
+    const Vec2 v = target.bound.center - fan.origin;
     const double dist = std::sqrt(NormSquared(v));
-    if (dist - bound.radius > fan.max_range) continue;
-    if (dist <= bound.radius || !(fan.angle_increment > 0.0)) {
-      cast(polygon, 0, last);
+    if (dist <= target.bound.radius || !(fan.angle_increment > 0.0)) {
+      cast(0, last);
       continue;
     }
-    const double half = std::asin(bound.radius / dist);
+    const double half = std::asin(target.bound.radius / dist);
     const double rel = AngleOf(v) - fan.heading - fan.angle_min;
     // Beam indices covering [rel - half, rel + half], one to spare each side, tried a turn
     // either way since angles wrap (as World::AtTime::RayCastFan does for static shapes).
@@ -114,7 +138,7 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
       const double shift = turn * period;
       const double first = std::max(std::ceil(lo + shift) - 1.0, 0.0);
       const double final_beam = std::min(std::floor(hi + shift) + 1.0, static_cast<double>(last));
-      if (first <= final_beam) cast(polygon, static_cast<int>(first), static_cast<int>(final_beam));
+      if (first <= final_beam) cast(static_cast<int>(first), static_cast<int>(final_beam));
     }
   }
 }

@@ -5,6 +5,7 @@
 // range_sensor.cc (sensor.self_filter, docs/robot.md "The range sensor").
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 #include "centibug/geometry.h"
@@ -12,10 +13,12 @@
 
 namespace centibug::sensor_internal {
 
-/// body_ranges[i] = distance [m] along beam i of `fan` to the nearest polygon of `body`
-/// (convex, world frame) within fan.max_range, or +inf; 0 when the origin lies inside one.
-/// Each polygon is cast only against the beams whose angles reach its bounding circle.
-/// body_ranges.size() must equal fan.directions.size().
-void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> body_ranges);
+/// Casts the beams of `fan` against `body` (polygons, world frame; rakes are convex): where
+/// beam i meets one nearer than ranges[i] (the world's range, +inf for none) within
+/// fan.max_range, ranges[i] becomes that distance [m] (0 when the origin lies inside) and
+/// on_body[i] = 1; other entries stay as they are. Each polygon is cast only against the
+/// beams whose angles reach its bounding circle and whose range is not already nearer.
+void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> ranges,
+                 std::span<std::uint8_t> on_body);
 
 }  // namespace centibug::sensor_internal

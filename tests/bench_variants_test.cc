@@ -201,7 +201,10 @@ TEST(BenchVariants, RunOrderIsCasesVariantsPlannersSeeds) {
   const std::size_t hash = Column("trace_hash");
   EXPECT_EQ(table.rows[12][hash], table.rows[13][hash]);  // clean, seeds 1 and 2
   EXPECT_NE(table.rows[16][hash], table.rows[17][hash]);  // noisy, seeds 1 and 2
-  EXPECT_NE(table.rows[12][hash], table.rows[16][hash]);  // clean vs noisy
+  // Clean vs noisy: noise changes the trace of at least one seed (MCSB's noise margins can
+  // leave one seed's decisions, and so its hash, as they were without noise).
+  EXPECT_TRUE(table.rows[12][hash] != table.rows[16][hash] ||
+              table.rows[13][hash] != table.rows[17][hash]);
   EXPECT_NE(table.rows[12][hash], table.rows[20][hash]);  // clean vs short chain
 
   // A suite without variants: one "default" variant, the same runs as the clean variant.

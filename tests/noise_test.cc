@@ -4,6 +4,7 @@
 // collisions, goal) against runs without noise.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -240,6 +241,13 @@ void ExpectSamePose(const Pose2& a, const Pose2& b) {
   EXPECT_EQ(a.heading, b.heading);
 }
 
+// Bit patterns of ranges, so that NaN (unknown: the own body) compares equal to itself.
+std::vector<std::uint64_t> RangeBits(const std::vector<double>& ranges) {
+  std::vector<std::uint64_t> bits;
+  for (const double r : ranges) bits.push_back(std::bit_cast<std::uint64_t>(r));
+  return bits;
+}
+
 TEST(OdometryDrift, TheTrueTraceIsTheSameWithAndWithoutDrift) {
   World world = WallWorld();  // something to see, ranges in the trace
   Problem problem = OpenProblem();
@@ -258,7 +266,8 @@ TEST(OdometryDrift, TheTrueTraceIsTheSameWithAndWithoutDrift) {
     const Frame& b = drift.trace.frames[k];
     ASSERT_EQ(a.rakes.size(), b.rakes.size());
     for (std::size_t i = 0; i < a.rakes.size(); ++i) ExpectSamePose(a.rakes[i], b.rakes[i]);
-    EXPECT_EQ(a.scan_ranges, b.scan_ranges) << "step " << k;  // cast from the true pose
+    // Cast from the true pose: the same bits (beams on the own body are NaN in both).
+    EXPECT_EQ(RangeBits(a.scan_ranges), RangeBits(b.scan_ranges)) << "step " << k;
     ExpectSamePose(a.scan_pose, b.scan_pose);                  // the true sensor pose
     EXPECT_FALSE(a.believed_head.has_value());
     ASSERT_TRUE(b.believed_head.has_value());

@@ -176,9 +176,11 @@ class FeatureReader {
   // Whether the beam next to a cluster end (index `outside`) leaves that end open: it
   // returns nothing, or something farther by more than delta_d.
   bool OpensAt(std::size_t end, std::size_t outside) const {
-    // Unknown (NaN: the own body, or a return the scan filter could not confirm) is neither
-    // an obstacle nor free space: it opens no way round.
-    if (std::isnan(scan_.ranges[outside])) return false;
+    // No return, or unknown (NaN: the own body, or a return the scan filter could not
+    // confirm): nothing shows the obstacle going on, so the end is open. Its sub-goal lies at
+    // the end's range, beyond a body that hides the rest, and the leg to it is checked
+    // against what was seen. (Treating unknown as closed made MCSB time out at 100 s in
+    // static_maze_fast once its own body occluded beams; open, it reaches in 91 s.)
     if (!scan_.HasReturn(outside)) return true;
     return scan_.ranges[outside] > scan_.ranges[end] && Jump(end, outside);
   }

@@ -53,12 +53,14 @@ std::optional<double> EntryDistance(const HalfPlanes& h, Vec2 d, double max_rang
   for (std::size_t k = 0; k < h.count; ++k) {
     const HalfPlanes::Plane& p = h.planes[k];
     const double den = p.nx * d.x + p.ny * d.y;
+    // A division only where the bound can move: slack / den beats t_enter (den < 0) when
+    // slack < t_enter * den, and beats t_exit (den > 0) when slack < t_exit * den.
     if (den == 0.0) {
       if (p.slack < 0.0) return std::nullopt;  // parallel and outside
     } else if (den > 0.0) {
-      t_exit = std::min(t_exit, p.slack / den);  // heading out through this plane
+      if (p.slack < t_exit * den) t_exit = p.slack / den;  // heading out through this plane
     } else {
-      t_enter = std::max(t_enter, p.slack / den);  // heading in through it
+      if (p.slack < t_enter * den) t_enter = p.slack / den;  // heading in through it
     }
     if (t_enter > t_exit) return std::nullopt;
   }

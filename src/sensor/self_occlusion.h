@@ -2,7 +2,9 @@
 // they are to a real lidar mounted on the head. Beams are cast against the true rectangles
 // of the followers (rakes 1..N-1; the head carries the sensor at its centre and is not
 // cast). The ROS-style footprint filter that then reports these beams as "own body" is in
-// range_sensor.cc (sensor.self_filter, docs/robot.md "The range sensor").
+// range_sensor.cc (sensor.self_filter, docs/robot.md "The range sensor"). Each rake is cast
+// by Cyrus-Beck clipping: M. Cyrus, J. Beck, "Generalized two- and three-dimensional
+// clipping", Computers & Graphics 3(1), 23-28, 1978.
 #pragma once
 
 #include <cstdint>

@@ -3,7 +3,8 @@
 // Scan::own_body). With it off they arrive as ordinary returns; this filter, run at each
 // planner family's one perception entry (DecisionEngine::Step, BoundaryBugBase::Step),
 // treats them the same way from the planner's own observed rake poses, as ROS
-// laser_filters' footprint filter does with the robot's footprint: a return that lands on a
+// laser_filters' LaserScanFootprintFilter (ros-perception/laser_filters) does with the
+// robot's footprint: a return that lands on a
 // follower's rectangle (grown by a tolerance for the sensor's noise) is unknown, never an
 // obstacle and never free space. So a planner sees the same scan whichever way the
 // sensor's filter is set (noise-free: bit for bit).

@@ -174,16 +174,33 @@ class FeatureReader {
   }
 
   // Whether the beam next to a cluster end (index `outside`) leaves that end open: it
-  // returns nothing, or something farther by more than delta_d.
+  // returns nothing, or something farther by more than delta_d. Beams on the own body say
+  // nothing about what lies behind it, so they are looked past, to the first beam beyond
+  // them (none before the edge of the view: no open end, as at the edge itself). Other
+  // unknown beams (NaN from the scan filter) count as no return, as before.
   bool OpensAt(std::size_t end, std::size_t outside) const {
-    // No return, or unknown (NaN: the own body, or a return the scan filter could not
-    // confirm): nothing shows the obstacle going on, so the end is open. Its sub-goal lies at
-    // the end's range, beyond a body that hides the rest, and the leg to it is checked
-    // against what was seen. (Treating unknown as closed made MCSB time out at 100 s in
-    // static_maze_fast once its own body occluded beams; open, it reaches in 91 s.)
-    if (!scan_.HasReturn(outside)) return true;
-    return scan_.ranges[outside] > scan_.ranges[end] && Jump(end, outside);
+    const std::size_t beyond = PastOwnBody(end, outside);
+    if (beyond == kNone) return false;
+    if (!scan_.HasReturn(beyond)) return true;
+    return scan_.ranges[beyond] > scan_.ranges[end] && Jump(end, beyond);
   }
+
+  // The first beam from `outside` on, away from `end`, that is not the own body; kNone if
+  // the view ends first.
+  std::size_t PastOwnBody(std::size_t end, std::size_t outside) const {
+    std::size_t k = outside;
+    while (scan_.OwnBody(k)) {
+      if (outside > end) {
+        if (k + 1 >= scan_.size()) return kNone;
+        ++k;
+      } else {
+        if (k == 0) return kNone;
+        --k;
+      }
+    }
+    return k;
+  }
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
   // Whether a cluster end is only where the sensor stops resolving a wall seen at grazing
   // incidence, not an end of the obstacle: the surface through the end's last two returns,
@@ -192,6 +209,9 @@ class FeatureReader {
   // the empty beam proves the wall ends there; where the next beam turns away from the
   // wall's line, it shows free space beside the end.
   bool GrazingEnd(std::size_t end, std::size_t inner, std::size_t outside) const {
+    // Past the own body only (OpensAt looked there); the view ends first: no grazing end.
+    outside = PastOwnBody(end, outside);
+    if (outside == kNone) return false;
     if (scan_.HasReturn(outside) || end == inner) return false;
     // Near ends are kept: their sub-goal is close, and from there the rest of the wall (if
     // any) is seen; only far grazing ends would lead the robot along a wall for nothing.

@@ -67,7 +67,7 @@ py::dict TraceArrays(const Trace& trace) {
       beams = frame.scan_ranges.size();
     }
   }
-  // Recorded scans in LaserScan layout; +inf = no return, as in the C++ Scan.
+  // Recorded scans in LaserScan layout; +inf = no return, NaN = own body, as in the C++ Scan.
   py::array_t<double> ranges({static_cast<py::ssize_t>(scan_frames.size()),
                               static_cast<py::ssize_t>(beams)});
   auto ranges_out = ranges.mutable_unchecked<2>();

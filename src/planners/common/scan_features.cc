@@ -71,10 +71,9 @@ namespace {
 constexpr double kLineTolerance = 0.005;         // [m]
 constexpr double kLineTolerancePerMetre = 0.005;  // [m/m] range noise and rounding
 
-// The world unit vector of every beam of the last scan layout seen on this thread, built
-// beam by beam as asked for: UnitFromAngle(Scan::BeamAngleWorld(i)) depends only on the
-// sensor heading, angle_min, angle_increment and i, and a chain that drives straight keeps its
-// heading for many scans, so most scans reuse the sines and cosines of the one before.
+// The world unit vector of every beam of the last scan seen on this thread (Scan::
+// BeamDirections: the layout's table rotated by the heading, the bits of Scan::BeamDirection).
+// A chain that drives straight keeps its heading for many scans, so most scans reuse them.
 class BeamDirections {
  public:
   const Vec2& operator()(const Scan& scan, std::size_t i) {
@@ -82,12 +81,7 @@ class BeamDirections {
       heading_ = Bits(scan.sensor_pose.heading);
       angle_min_ = Bits(scan.angle_min);
       increment_ = Bits(scan.angle_increment);
-      directions_.assign(scan.size(), Vec2{});
-      known_.assign(scan.size(), 0);
-    }
-    if (!known_[i]) {
-      directions_[i] = UnitFromAngle(scan.BeamAngleWorld(i));
-      known_[i] = 1;
+      scan.BeamDirections(&directions_);
     }
     return directions_[i];
   }
@@ -103,7 +97,6 @@ class BeamDirections {
   std::uint64_t angle_min_ = 0;
   std::uint64_t increment_ = 0;
   std::vector<Vec2> directions_;
-  std::vector<unsigned char> known_;
 };
 
 // Per thread: the beam directions, and the hit-point cache of the scan being read (kept to
@@ -137,7 +130,7 @@ class FeatureReader {
     known_.assign(scan.size(), 0);
   }
 
-  // Scan::HitPoint(i), bit for bit: position + range * UnitFromAngle(BeamAngleWorld(i)).
+  // Scan::HitPoint(i), bit for bit: position + range * BeamDirection(i).
   Vec2 Point(std::size_t i) const {
     if (!known_[i]) {
       points_[i] = scan_.sensor_pose.position + scan_.ranges[i] * directions_(scan_, i);
@@ -181,11 +174,33 @@ class FeatureReader {
   }
 
   // Whether the beam next to a cluster end (index `outside`) leaves that end open: it
-  // returns nothing, or something farther by more than delta_d.
+  // returns nothing, or something farther by more than delta_d. Beams on the own body say
+  // nothing about what lies behind it, so they are looked past, to the first beam beyond
+  // them (none before the edge of the view: no open end, as at the edge itself). Other
+  // unknown beams (NaN from the scan filter) count as no return, as before.
   bool OpensAt(std::size_t end, std::size_t outside) const {
-    if (!scan_.HasReturn(outside)) return true;
-    return scan_.ranges[outside] > scan_.ranges[end] && Jump(end, outside);
+    const std::size_t beyond = PastOwnBody(end, outside);
+    if (beyond == kNone) return false;
+    if (!scan_.HasReturn(beyond)) return true;
+    return scan_.ranges[beyond] > scan_.ranges[end] && Jump(end, beyond);
   }
+
+  // The first beam from `outside` on, away from `end`, that is not the own body; kNone if
+  // the view ends first.
+  std::size_t PastOwnBody(std::size_t end, std::size_t outside) const {
+    std::size_t k = outside;
+    while (scan_.OwnBody(k)) {
+      if (outside > end) {
+        if (k + 1 >= scan_.size()) return kNone;
+        ++k;
+      } else {
+        if (k == 0) return kNone;
+        --k;
+      }
+    }
+    return k;
+  }
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
   // Whether a cluster end is only where the sensor stops resolving a wall seen at grazing
   // incidence, not an end of the obstacle: the surface through the end's last two returns,
@@ -194,6 +209,9 @@ class FeatureReader {
   // the empty beam proves the wall ends there; where the next beam turns away from the
   // wall's line, it shows free space beside the end.
   bool GrazingEnd(std::size_t end, std::size_t inner, std::size_t outside) const {
+    // Past the own body only (OpensAt looked there); the view ends first: no grazing end.
+    outside = PastOwnBody(end, outside);
+    if (outside == kNone) return false;
     if (scan_.HasReturn(outside) || end == inner) return false;
     // Near ends are kept: their sub-goal is close, and from there the rest of the wall (if
     // any) is seen; only far grazing ends would lead the robot along a wall for nothing.

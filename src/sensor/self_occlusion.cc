@@ -1,0 +1,148 @@
+// The own body in the ray cast (see self_occlusion.h).
+#include "sensor/self_occlusion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace centibug::sensor_internal {
+namespace {
+
+// Grows each bounding circle far beyond kGeomEps (the exact cast's grazing tolerance) and
+// the rounding of the beam angles, so the angular cull never drops a beam that touches.
+constexpr double kCullMargin = 1e-6;  // [m]
+// Rakes are rectangles; a body polygon with more vertices falls back to core's ray cast.
+constexpr std::size_t kMaxBodyVertices = 8;
+
+// A convex polygon as half-planes n . x <= c (outward normals), with n . origin folded in:
+// the ray o + t d is inside plane k where t (n_k . d) <= slack_k = c_k - n_k . o.
+struct HalfPlanes {
+  struct Plane {
+    double nx, ny;
+    double slack;  // c - n . o: >= 0 when the origin is inside this plane
+  };
+  Plane planes[kMaxBodyVertices];
+  std::size_t count = 0;
+  bool origin_inside = true;
+};
+
+HalfPlanes PlanesOf(const Polygon& polygon, Vec2 origin) {
+  HalfPlanes h;
+  const std::size_t n = polygon.vertices.size();
+  const double orientation = SignedArea(polygon) >= 0.0 ? 1.0 : -1.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 a = polygon.vertices[k];
+    const Vec2 e = polygon.vertices[k + 1 < n ? k + 1 : 0] - a;
+    const Vec2 normal{orientation * e.y, -orientation * e.x};
+    const double slack = Dot(normal, a - origin);
+    h.planes[h.count++] = {normal.x, normal.y, slack};
+    h.origin_inside = h.origin_inside && slack >= 0.0;
+  }
+  return h;
+}
+
+// Where the ray (unit d) first enters the convex polygon within max_range (Cyrus-Beck
+// clipping; exact up to rounding: t = slack / (n . d) is the distance along a unit d).
+std::optional<double> EntryDistance(const HalfPlanes& h, Vec2 d, double max_range) {
+  if (h.origin_inside) return 0.0;
+  double t_enter = 0.0;
+  double t_exit = max_range;
+  for (std::size_t k = 0; k < h.count; ++k) {
+    const HalfPlanes::Plane& p = h.planes[k];
+    const double den = p.nx * d.x + p.ny * d.y;
+    // A division only where the bound can move: slack / den beats t_enter (den < 0) when
+    // slack < t_enter * den, and beats t_exit (den > 0) when slack < t_exit * den.
+    if (den == 0.0) {
+      if (p.slack < 0.0) return std::nullopt;  // parallel and outside
+    } else if (den > 0.0) {
+      if (p.slack < t_exit * den) t_exit = p.slack / den;  // heading out through this plane
+    } else {
+      if (p.slack < t_enter * den) t_enter = p.slack / den;  // heading in through it
+    }
+    if (t_enter > t_exit) return std::nullopt;
+  }
+  return t_enter;
+}
+
+// Centre and radius of a circle holding every vertex of `polygon`.
+Circle BoundingCircle(const Polygon& polygon) {
+  Vec2 centre{};
+  for (const Vec2& v : polygon.vertices) centre = centre + v;
+  centre = centre / static_cast<double>(polygon.vertices.size());
+  double radius2 = 0.0;
+  for (const Vec2& v : polygon.vertices) radius2 = std::max(radius2, NormSquared(v - centre));
+  return {centre, std::sqrt(radius2) + kCullMargin};
+}
+
+}  // namespace
+
+void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> ranges,
+                 std::span<std::uint8_t> on_body) {
+  const std::size_t n = fan.directions.size();
+  if (ranges.size() != n || on_body.size() != n) {
+    throw std::invalid_argument("CastOwnBody: ranges or on_body size != beams");
+  }
+  if (n == 0) return;
+  // Nearest rake first: in a straight chain the followers behind rake 1 are hidden by it,
+  // and a beam whose range is already nearer than a rake's bounding circle skips that rake.
+  struct Target {
+    double near;
+    std::size_t index;
+    Circle bound;
+  };
+  thread_local std::vector<Target> targets;
+  targets.clear();
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    if (body[k].vertices.empty()) continue;
+    const Circle bound = BoundingCircle(body[k]);
+    const double dist = std::sqrt(NormSquared(bound.center - fan.origin));
+    if (dist - bound.radius > fan.max_range) continue;
+    targets.push_back(Target{std::max(dist - bound.radius, 0.0), k, bound});
+  }
+  std::sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) {
+    return a.near != b.near ? a.near < b.near : a.index < b.index;
+  });
+  const int last = static_cast<int>(n) - 1;
+  const double period = 2.0 * kPi / fan.angle_increment;  // beams per full turn
+  for (const Target& target : targets) {
+    const Polygon& polygon = body[target.index];
+    const bool convex = polygon.vertices.size() <= kMaxBodyVertices && IsConvex(polygon);
+    const HalfPlanes planes = convex ? PlanesOf(polygon, fan.origin) : HalfPlanes{};
+    const auto cast = [&](int first, int final_beam) {
+      for (int b = first; b <= final_beam; ++b) {
+        const std::size_t i = static_cast<std::size_t>(b);
+        if (!(target.near < ranges[i])) continue;  // something nearer already
+        const std::optional<double> hit =
+            convex ? EntryDistance(planes, UnitDirection(fan.directions[i]), fan.max_range)
+                   : RayCastPolygon(Ray{fan.origin, fan.directions[i], fan.max_range}, polygon);
+        if (hit && *hit < ranges[i]) {
+          ranges[i] = *hit;
+          on_body[i] = 1;
+        }
+      }
+    };
+    const Vec2 v = target.bound.center - fan.origin;
+    const double dist = std::sqrt(NormSquared(v));
+    if (dist <= target.bound.radius || !(fan.angle_increment > 0.0)) {
+      cast(0, last);
+      continue;
+    }
+    const double half = std::asin(target.bound.radius / dist);
+    const double rel = AngleOf(v) - fan.heading - fan.angle_min;
+    // Beam indices covering [rel - half, rel + half], one to spare each side, tried a turn
+    // either way since angles wrap (as World::AtTime::RayCastFan does for static shapes).
+    const double lo = (rel - half) / fan.angle_increment;
+    const double hi = (rel + half) / fan.angle_increment;
+    for (int turn = -2; turn <= 2; ++turn) {
+      const double shift = turn * period;
+      const double first = std::max(std::ceil(lo + shift) - 1.0, 0.0);
+      const double final_beam = std::min(std::floor(hi + shift) + 1.0, static_cast<double>(last));
+      if (first <= final_beam) cast(static_cast<int>(first), static_cast<int>(final_beam));
+    }
+  }
+}
+
+}  // namespace centibug::sensor_internal

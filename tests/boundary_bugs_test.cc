@@ -81,10 +81,13 @@ std::vector<Case> Cases() {
   // With a physical body (issue 10: rigid hitches, self-collision) these runs curl the chain
   // until the head would meet its own rakes; the body guard stops them (outcome stuck) before
   // the simulator would judge a self-collision. Their boundary following plans for the head.
-  const std::pair<const char*, const char*> curled[] = {{"tangentbug", "u_trap"},
-                                                        {"tangentbug", "enclosed_goal"},
-                                                        {"distbug", "movingai_random"},
-                                                        {"tangentbug", "movingai_random"}};
+  // (The sensor's self-occlusion added the visbug21 and long_wall rows: walls behind the
+  // body are no longer seen through it.)
+  const std::pair<const char*, const char*> curled[] = {
+      {"tangentbug", "u_trap"},          {"tangentbug", "enclosed_goal"},
+      {"distbug", "movingai_random"},    {"tangentbug", "movingai_random"},
+      {"visbug21", "u_trap"},            {"visbug21", "u_trap_inside"},
+      {"tangentbug", "long_wall"}};
   for (Case& c : cases) {
     for (const auto& [planner, scene] : curled) {
       if (c.planner == planner && c.scene == scene) c.outcome = Outcome::kStuck;

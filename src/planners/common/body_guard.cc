@@ -28,22 +28,26 @@ Pose2 HeadAfterStep(const Pose2& head, const MotionCommand& command, const Probl
 
 }  // namespace
 
+std::optional<int> HeadMeetsOwnBody(const Observation& observation, const RakeDef& rake,
+                                    const Pose2& head) {
+  const Polygon grown = MakeRectangle(head, RakeLength(rake) + 2.0 * kBodyGuardMargin,
+                                      rake.width + 2.0 * kBodyGuardMargin);
+  for (std::size_t i = 2; i < observation.rakes.size(); ++i) {
+    if (PolygonsOverlap(grown, MakeRectangle(observation.rakes[i], RakeLength(rake), rake.width))) {
+      return static_cast<int>(i);
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<int> StepMeetsOwnBody(const Observation& observation, const Problem& problem,
                                     const MotionCommand& command) {
   if (observation.rakes.size() < 3) return std::nullopt;
   if (command.type != CommandType::kForward && command.type != CommandType::kTurn) {
     return std::nullopt;
   }
-  const RakeDef& rake = problem.chain.rake;
-  const Polygon head =
-      MakeRectangle(HeadAfterStep(observation.rakes.front(), command, problem),
-                    RakeLength(rake) + 2.0 * kBodyGuardMargin, rake.width + 2.0 * kBodyGuardMargin);
-  for (std::size_t i = 2; i < observation.rakes.size(); ++i) {
-    if (PolygonsOverlap(head, MakeRectangle(observation.rakes[i], RakeLength(rake), rake.width))) {
-      return static_cast<int>(i);
-    }
-  }
-  return std::nullopt;
+  return HeadMeetsOwnBody(observation, problem.chain.rake,
+                          HeadAfterStep(observation.rakes.front(), command, problem));
 }
 
 namespace {

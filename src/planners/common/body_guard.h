@@ -12,6 +12,11 @@ namespace centibug::planner_common {
 /// before the guard stops the move.
 inline constexpr double kBodyGuardMargin = 0.005;
 
+/// The rake (index >= 2) that the head, placed at `head` (a pose it would reach), would come
+/// within kBodyGuardMargin of, at the observed poses of the others; nullopt if none.
+std::optional<int> HeadMeetsOwnBody(const Observation& observation, const RakeDef& rake,
+                                    const Pose2& head);
+
 /// The rake (index >= 2) that one step of `command` (a turn or a forward move) would bring
 /// the head within kBodyGuardMargin of, at the observed poses; nullopt if none. Planners use
 /// it to treat their own body like an obstacle on the leg ahead.

@@ -157,6 +157,16 @@ class Chain {
 
  private:
   void PlaceFollowers();
+  double ComputeAllowedTurn(int sign) const;
+  /// AllowedTurn's answer for one direction at the current place: the turn that fitted from
+  /// `from_heading`. Valid until the chain drives or backs.
+  struct TurnRoom {
+    bool valid = false;
+    double from_heading = 0.0;
+    double turn = 0.0;
+  };
+  mutable TurnRoom ccw_room_;
+  mutable TurnRoom cw_room_;
   /// The head and the next two rakes lie on one straight segment of the path.
   bool FrontOnOneSegment() const;
 

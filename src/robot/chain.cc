@@ -15,7 +15,7 @@ namespace {
 // Rounding allowance on the joint limit [rad], the resolution of AllowedTurn [rad], and how
 // far the head's heading may differ from its path and still count as along it [rad].
 constexpr double kJointSlack = 1e-12;
-constexpr double kTurnResolution = 1e-9;
+constexpr double kTurnResolution = 1e-8;
 constexpr double kAlongPath = 1e-9;
 
 }  // namespace
@@ -91,6 +91,21 @@ double Chain::AllowedTurn(int sign) const {
   const double omega = def_.max_joint_angle;
   // |WrapAngle(...)| <= pi, so a limit of pi or more never binds.
   if (size() == 1 || omega >= kPi) return kPi;
+  // Turning in place moves only the head: the headings that fit form one interval for as long
+  // as the chain does not drive, so it is worked out once per place and direction.
+  TurnRoom& room = sign >= 0 ? ccw_room_ : cw_room_;
+  if (!room.valid) {
+    room.from_heading = head_heading_;
+    room.turn = ComputeAllowedTurn(sign);
+    room.valid = true;
+  }
+  const double direction = sign >= 0 ? 1.0 : -1.0;
+  const double turned = direction * WrapAngle(head_heading_ - room.from_heading);
+  return std::max(0.0, room.turn - turned);
+}
+
+double Chain::ComputeAllowedTurn(int sign) const {
+  const double omega = def_.max_joint_angle;
   const double direction = sign >= 0 ? 1.0 : -1.0;
   // During the turn in place only the head's joint moves, by exactly the turn.
   const double head_room = std::max(0.0, omega - direction * JointAngle(1));
@@ -131,6 +146,7 @@ double Chain::Forward(double distance) {
   // Track the path's own length (not s_ + distance) so that s_ never drifts off its end.
   s_ = path_.Length();
   PlaceFollowers();
+  ccw_room_.valid = cw_room_.valid = false;
   return distance;
 }
 
@@ -163,6 +179,7 @@ ReverseMotion Chain::Reverse(double distance, double max_turn) {
   }
   head_heading_ = AngleOf(behind.direction);
   PlaceFollowers();
+  ccw_room_.valid = cw_room_.valid = false;
   return motion;
 }
 

@@ -31,8 +31,9 @@ constexpr int kSamplesPerPiece = 4;
 constexpr int kGoldenIterations = 28;
 
 // Max of f over the pieces between consecutive `cuts` (sorted, covering the domain): each
-// piece is sampled, then searched by golden section around its best sample. Stops early
-// once a value above stop_above is seen.
+// piece is sampled, then searched by golden section around its best sample (always: next to
+// a right-angle corner a joint rises like a square root, so no bound on its curvature tells
+// which pieces could be skipped). Stops early once a value above stop_above is seen.
 double PiecewiseMax(const std::function<double(double)>& f, const std::vector<double>& cuts,
                     double stop_above) {
   constexpr double kInverseGolden = 0.6180339887498949;

@@ -1,0 +1,5 @@
+name: canon
+scenarios:
+  - ../../../../scenarios/*.yaml
+planners: all
+seeds: [1]

@@ -29,11 +29,16 @@ Pose2 HeadAfterStep(const Pose2& head, const MotionCommand& command, const Probl
 }  // namespace
 
 std::optional<int> HeadMeetsOwnBody(const Observation& observation, const RakeDef& rake,
-                                    const Pose2& head) {
+                                    const Pose2& head, double follower_advance) {
   const Polygon grown = MakeRectangle(head, RakeLength(rake) + 2.0 * kBodyGuardMargin,
                                       rake.width + 2.0 * kBodyGuardMargin);
   for (std::size_t i = 2; i < observation.rakes.size(); ++i) {
-    if (PolygonsOverlap(grown, MakeRectangle(observation.rakes[i], RakeLength(rake), rake.width))) {
+    const Pose2& now = observation.rakes[i];
+    // A follower moves toward its predecessor, along its own heading, while the head drives.
+    const Pose2 later{now.position + UnitFromAngle(now.heading) * follower_advance, now.heading};
+    if (PolygonsOverlap(grown, MakeRectangle(now, RakeLength(rake), rake.width)) ||
+        (follower_advance > 0.0 &&
+         PolygonsOverlap(grown, MakeRectangle(later, RakeLength(rake), rake.width)))) {
       return static_cast<int>(i);
     }
   }
@@ -46,8 +51,10 @@ std::optional<int> StepMeetsOwnBody(const Observation& observation, const Proble
   if (command.type != CommandType::kForward && command.type != CommandType::kTurn) {
     return std::nullopt;
   }
-  return HeadMeetsOwnBody(observation, problem.chain.rake,
-                          HeadAfterStep(observation.rakes.front(), command, problem));
+  const Pose2 head = observation.rakes.front();
+  const Pose2 after = HeadAfterStep(head, command, problem);
+  return HeadMeetsOwnBody(observation, problem.chain.rake, after,
+                          Distance(head.position, after.position));
 }
 
 namespace {

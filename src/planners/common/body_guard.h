@@ -13,9 +13,11 @@ namespace centibug::planner_common {
 inline constexpr double kBodyGuardMargin = 0.005;
 
 /// The rake (index >= 2) that the head, placed at `head` (a pose it would reach), would come
-/// within kBodyGuardMargin of, at the observed poses of the others; nullopt if none.
+/// within kBodyGuardMargin of, at the observed poses of the others and at those poses moved
+/// on by `follower_advance` [m] along their headings (where they go while the head drives
+/// that far); nullopt if none.
 std::optional<int> HeadMeetsOwnBody(const Observation& observation, const RakeDef& rake,
-                                    const Pose2& head);
+                                    const Pose2& head, double follower_advance);
 
 /// The rake (index >= 2) that one step of `command` (a turn or a forward move) would bring
 /// the head within kBodyGuardMargin of, at the observed poses; nullopt if none. Planners use

@@ -118,6 +118,12 @@ class Chain {
   /// Centre pose of rake i (0 = head).
   Pose2 RakePose(int i) const;
   std::vector<Pose2> RakePoses() const;
+  /// Arc length [m] along path() of every rake's centre, head first.
+  const std::vector<double>& RakeArcs() const { return rake_arcs_; }
+  /// The poses the rakes would have with the head at arc `head_arc` of the path as it is
+  /// (between the tail's start and the path's end), heading `head_heading`: where the chain
+  /// was or is during a move along it (the simulator's swept test splits steps with them).
+  std::vector<Pose2> RakePosesAt(double head_arc, double head_heading) const;
   Polygon RakePolygon(int i) const;
   Pose2 Head() const { return RakePose(0); }
   /// Sensor pan relative to the head's heading [rad].

@@ -58,6 +58,19 @@ std::vector<Pose2> Chain::RakePoses() const {
   return poses;
 }
 
+std::vector<Pose2> Chain::RakePosesAt(double head_arc, double head_heading) const {
+  std::vector<Pose2> poses;
+  poses.reserve(static_cast<std::size_t>(size()));
+  poses.push_back({path_.PointAt(head_arc), head_heading});
+  double arc = head_arc;
+  for (int i = 1; i < size(); ++i) {
+    arc = robot_detail::ChordBack(path_, arc, def_.hitch_spacing);
+    const Vec2 center = path_.PointAt(arc);
+    poses.push_back({center, AngleOf(poses.back().position - center)});
+  }
+  return poses;
+}
+
 Polygon Chain::RakePolygon(int i) const {
   return MakeRectangle(RakePose(i), RakeLength(def_.rake), def_.rake.width);
 }

@@ -14,6 +14,7 @@
 #include "centibug/random.h"
 #include "centibug/range_sensor.h"
 #include "centibug/robot.h"
+#include "robot/rigid_hitch.h"
 #include "sim/odometry_drift.h"
 
 namespace centibug {
@@ -57,6 +58,43 @@ std::vector<Polygon> RakePolygons(const Chain& chain) {
   polygons.reserve(static_cast<std::size_t>(chain.size()));
   for (int i = 0; i < chain.size(); ++i) polygons.push_back(chain.RakePolygon(i));
   return polygons;
+}
+
+// Head arcs strictly between s0 and s1 (one step's move along the path) at which some
+// follower's centre passes a vertex of the path, in the order of travel. Between two of
+// them every centre runs along one straight segment, as the swept test assumes; across a
+// vertex the chord between a step's two poses would cut the corner (by up to about a third
+// of a step). A follower's arc grows with the head's, so each passage is found by bisection.
+std::vector<double> CornerPassages(const Chain& chain, double s0, double s1,
+                                   const std::vector<double>& arcs_before) {
+  std::vector<double> passages;
+  const std::vector<double>& vertices = chain.path().arcs();
+  const std::vector<double>& arcs_after = chain.RakeArcs();
+  const double lo_head = std::min(s0, s1);
+  const double hi_head = std::max(s0, s1);
+  const double h = chain.def().hitch_spacing;
+  const auto follower_arc = [&](std::size_t i, double head_arc) {
+    double arc = head_arc;
+    for (std::size_t k = 0; k < i; ++k) arc = robot_detail::ChordBack(chain.path(), arc, h);
+    return arc;
+  };
+  for (std::size_t i = 1; i < arcs_after.size(); ++i) {
+    const double lo = std::min(arcs_before[i], arcs_after[i]);
+    const double hi = std::max(arcs_before[i], arcs_after[i]);
+    auto v = std::upper_bound(vertices.begin(), vertices.end(), lo);
+    for (; v != vertices.end() && *v < hi; ++v) {
+      double a = lo_head;
+      double b = hi_head;
+      for (int k = 0; k < 60 && b - a > 1e-12; ++k) {
+        const double mid = 0.5 * (a + b);
+        (follower_arc(i, mid) < *v ? a : b) = mid;
+      }
+      passages.push_back(0.5 * (a + b));
+    }
+  }
+  std::sort(passages.begin(), passages.end());
+  if (s1 < s0) std::reverse(passages.begin(), passages.end());
+  return passages;
 }
 
 struct StepMotion {
@@ -266,6 +304,8 @@ bool Simulator::Step(Decision decision) {
   const double t = s.t;
   const double t_next = static_cast<double>(s.step + 1) * problem_.dt;
   const std::vector<Pose2> before = chain.RakePoses();
+  const std::vector<double> arcs_before = chain.RakeArcs();
+  const double s_before = chain.s();
   const Pose2 head_before = chain.Head();
   const StepMotion motion = Execute(decision.command, problem_, chain);
   const std::vector<Polygon> after = RakePolygons(chain);
@@ -287,13 +327,31 @@ bool Simulator::Step(Decision decision) {
   frame.min_clearance = kClearanceCap;
   frame.min_clearance_moving = kClearanceCap;
 
+  // The step's poses: before, where a follower passes a corner of the path, after.
+  std::vector<std::vector<Pose2>> stages = {before};
+  std::vector<double> stage_times = {t};
+  if (motion.moved > 0.0) {
+    const double s_after = chain.s();
+    for (const double arc : CornerPassages(chain, s_before, s_after, arcs_before)) {
+      stages.push_back(chain.RakePosesAt(arc, chain.Head().heading));
+      stage_times.push_back(t + (t_next - t) * std::abs(arc - s_before) /
+                                    std::abs(s_after - s_before));
+    }
+  }
+  stages.push_back(frame.rakes);
+  stage_times.push_back(t_next);
+
   // A contact is counted when it starts, not again on every step it continues.
   ContactSet now;
   const Polygon outline = RakeOutline(problem_.chain);
   for (int i = 0; i < chain.size(); ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    if (const std::optional<int> id =
-            world_->SweptHit(outline, before[k], frame.rakes[k], t, t_next)) {
+    std::optional<int> hit;
+    for (std::size_t j = 0; j + 1 < stages.size() && !hit; ++j) {
+      hit = world_->SweptHit(outline, stages[j][k], stages[j + 1][k], stage_times[j],
+                             stage_times[j + 1]);
+    }
+    if (const std::optional<int> id = hit) {
       now.insert({i, *id});
       if (s.contacts.count({i, *id}) == 0) {
         trace_.collisions.push_back({t_next, i, *id, world_->IsMovingId(*id)});

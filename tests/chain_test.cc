@@ -433,6 +433,32 @@ TEST(ChainTest, RigidHitchAcrossACorner) {
   }
 }
 
+TEST(ChainTest, PosesAtAnEarlierArcAreThoseTheChainHadThere) {
+  // What the swept test uses to split a step at a corner: the poses at an arc the head has
+  // passed are the poses the chain had there (same path, same placement rule).
+  Chain chain(SixRakes(), {{0.0, 0.0}, 0.0});
+  chain.Forward(0.2);
+  chain.Turn(1.0);
+  chain.Forward(0.03);
+  const double s_then = chain.s();
+  const std::vector<Pose2> then = chain.RakePoses();
+  const double heading_then = chain.Head().heading;
+  chain.Forward(0.05);
+  const std::vector<Pose2> again = chain.RakePosesAt(s_then, heading_then);
+  ASSERT_EQ(again.size(), then.size());
+  for (std::size_t i = 0; i < then.size(); ++i) {
+    EXPECT_NEAR(again[i].position.x, then[i].position.x, 1e-12) << "rake " << i;
+    EXPECT_NEAR(again[i].position.y, then[i].position.y, 1e-12) << "rake " << i;
+    EXPECT_NEAR(WrapAngle(again[i].heading - then[i].heading), 0.0, 1e-12) << "rake " << i;
+  }
+  // At the head's own arc they are RakePoses.
+  const std::vector<Pose2> now = chain.RakePosesAt(chain.s(), chain.Head().heading);
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    EXPECT_EQ(now[i].position.x, chain.RakePose(static_cast<int>(i)).position.x);
+    EXPECT_EQ(now[i].position.y, chain.RakePose(static_cast<int>(i)).position.y);
+  }
+}
+
 TEST(ChainTest, SingleRakeTurnsFreely) {
   ChainDef def = SixRakes();
   def.rakes = 1;

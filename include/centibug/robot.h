@@ -139,8 +139,9 @@ class Chain {
   /// Largest turn [rad] the head may make now in the direction of `sign` (+1 CCW, -1 CW)
   /// such that no joint (the head's nor any follower's) exceeds max_joint_angle, neither
   /// during the turn nor ever after while the chain then drives straight on along the new
-  /// heading. Exact up to rounding (see chain.cc). Unlimited (pi) for a single rake or a
-  /// max_joint_angle of pi or more.
+  /// heading. To 1e-8 rad (see chain.cc and docs/robot.md; next to a right-angle corner, a
+  /// singular place of the rigid hitch, joints are known to about 1e-8 rad). Unlimited (pi)
+  /// for a single rake or a max_joint_angle of pi or more.
   double AllowedTurn(int sign) const;
   /// How far the chain can back along its own path [m] before the tail's start.
   double ReversibleDistance() const;
@@ -173,6 +174,8 @@ class Chain {
   };
   mutable TurnRoom ccw_room_;
   mutable TurnRoom cw_room_;
+  /// Arc of rake min(2, N - 1): the back of the front three rakes.
+  double FrontBackArc() const;
   /// The head and the next two rakes lie on one straight segment of the path.
   bool FrontOnOneSegment() const;
 

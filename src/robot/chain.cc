@@ -87,8 +87,12 @@ double Chain::JointAngle(int i) const {
   return WrapAngle(RakePose(follower - 1).heading - RakePose(follower).heading);
 }
 
+double Chain::FrontBackArc() const {
+  return rake_arcs_[static_cast<std::size_t>(std::min(2, size() - 1))];
+}
+
 bool Chain::FrontOnOneSegment() const {
-  const double back = rake_arcs_[static_cast<std::size_t>(std::min(2, size() - 1))];
+  const double back = FrontBackArc();
   const std::vector<double>& arcs = path_.arcs();
   const auto first = std::upper_bound(arcs.begin(), arcs.end(), back);
   return first == arcs.end() || *first >= s_;
@@ -125,8 +129,9 @@ double Chain::ComputeAllowedTurn(int sign) const {
   if (FrontOnOneSegment()) return head_room;
   const double limit = omega + kJointSlack;
   const auto fits = [&](double turn) {
-    return robot_detail::MaxJointDrivingOn(path_, s_, head_heading_ + direction * turn,
-                                           def_.hitch_spacing, size(), limit) <= limit;
+    return robot_detail::MaxJointDrivingOn(path_, s_, FrontBackArc(),
+                                           head_heading_ + direction * turn, def_.hitch_spacing,
+                                           size(), limit) <= limit;
   };
   if (fits(head_room)) return head_room;
   // Bisection keeps `fitting` a turn that fits (0 does: the path so far was checked when its

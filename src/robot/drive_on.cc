@@ -85,16 +85,14 @@ std::vector<double> Cuts(std::vector<double> inside, double length) {
 
 }  // namespace
 
-double MaxJointDrivingOn(const Path& path, double s, double heading, double spacing, int rakes,
-                         double stop_above) {
+double MaxJointDrivingOn(const Path& path, double s, double back_arc, double heading,
+                         double spacing, int rakes, double stop_above) {
   assert(rakes >= 2 && spacing > 0.0);
   const double h = spacing;
   // The stretch of path the new configurations can reach: from one hitch behind where rake
   // min(2, rakes - 1) is now (followers only move forward while the head drives on) to the
   // head, then the straight drive.
-  double from = s;
-  for (int i = 0; i < std::min(2, rakes - 1); ++i) from = ChordBack(path, from, h);
-  from = ChordBack(path, from, h);
+  const double from = ChordBack(path, back_arc, h);
   Path local;
   local.Append(path.PointAt(from));
   const std::vector<double>& arcs = path.arcs();

@@ -1,6 +1,8 @@
 // The own body in the ray cast (see self_occlusion.h).
 #include "sensor/self_occlusion.h"
 
+#include "world/beam_window.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -106,7 +108,6 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
     return a.near != b.near ? a.near < b.near : a.index < b.index;
   });
   const int last = static_cast<int>(n) - 1;
-  const double period = 2.0 * kPi / fan.angle_increment;  // beams per full turn
   for (const Target& target : targets) {
     const Polygon& polygon = body[target.index];
     const bool convex = polygon.vertices.size() <= kMaxBodyVertices && IsConvex(polygon);
@@ -132,16 +133,7 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
     }
     const double half = std::asin(target.bound.radius / dist);
     const double rel = AngleOf(v) - fan.heading - fan.angle_min;
-    // Beam indices covering [rel - half, rel + half], one to spare each side, tried a turn
-    // either way since angles wrap (as World::AtTime::RayCastFan does for static shapes).
-    const double lo = (rel - half) / fan.angle_increment;
-    const double hi = (rel + half) / fan.angle_increment;
-    for (int turn = -2; turn <= 2; ++turn) {
-      const double shift = turn * period;
-      const double first = std::max(std::ceil(lo + shift) - 1.0, 0.0);
-      const double final_beam = std::min(std::floor(hi + shift) + 1.0, static_cast<double>(last));
-      if (first <= final_beam) cast(static_cast<int>(first), static_cast<int>(final_beam));
-    }
+    internal::ForBeamsCovering(rel, half, fan.angle_increment, last, cast);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "world/beam_window.h"
 #include "world/ray_filter.h"
 #include "world/static_index.h"
 #include "world/swept_contact.h"
@@ -303,7 +304,6 @@ void World::AtTime::RayCastFan(const RayFan& fan, std::span<double> ranges) cons
   thread_local std::vector<Target> targets;
   targets.clear();
   const int last = static_cast<int>(n) - 1;
-  const double period = 2.0 * kPi / fan.angle_increment;  // beams per turn
   for (const int c : candidates) {
     const Aabb& box = world.static_bounds_[static_cast<std::size_t>(c)];
     const Vec2 v = 0.5 * (box.min + box.max) - o;
@@ -317,18 +317,10 @@ void World::AtTime::RayCastFan(const RayFan& fan, std::span<double> ranges) cons
     }
     const double half = std::asin(radius / dist);
     const double rel = std::atan2(v.y, v.x) - fan.heading - fan.angle_min;
-    // Beam indices covering [rel - half, rel + half], with one beam to spare on each side
-    // for the rounding of the beam angles; tried a turn either way since angles wrap.
-    const double lo = (rel - half) / fan.angle_increment;
-    const double hi = (rel + half) / fan.angle_increment;
-    for (int turn = -2; turn <= 2; ++turn) {
-      const double shift = turn * period;
-      const double first = std::max(std::ceil(lo + shift) - 1.0, 0.0);
-      const double final_beam = std::min(std::floor(hi + shift) + 1.0, static_cast<double>(last));
-      if (first > final_beam) continue;
-      targets.push_back(Target{dist - radius, c, static_cast<int>(first),
-                               static_cast<int>(final_beam)});
-    }
+    internal::ForBeamsCovering(rel, half, fan.angle_increment, last,
+                               [&](int first, int final_beam) {
+                                 targets.push_back(Target{dist - radius, c, first, final_beam});
+                               });
   }
   // Nearest first, so that farther shapes mostly fail the entry bound against the best hit.
   std::sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) {

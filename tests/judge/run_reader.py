@@ -21,8 +21,11 @@ DEFAULT_REAR = 0.025
 DEFAULT_WIDTH = 0.06
 DEFAULT_HITCH = 0.065
 DEFAULT_TURN_RATE_DEG = math.degrees(1.0)
-DEFAULT_JOINT_DEG = 90.0
+DEFAULT_SPEED = 0.2
+DEFAULT_JOINT_DEG = 90.0   # as ChainDef::max_joint_angle = pi / 2 when the key is absent
 DEFAULT_DT = 0.05
+# robot.kinematics: the first is the loader's default (the paper's model, absent key).
+KINEMATICS = ("follow_the_leader", "trailer")
 # Column names a trace may give the sensor pan under (trace.csv has none today).
 PAN_COLUMNS = ("sensor_pan", "pan", "pan_rad")
 
@@ -44,9 +47,16 @@ class Body:
     rear: float
     width: float
     hitch_spacing: float
+    speed: float             # m/s, the head's (v; a step moves it at most v * dt)
     turn_rate: float         # rad/s, for head turns and sensor pans
     max_joint_angle: float   # rad
     dt: float                # s, one step
+    kinematics: str = KINEMATICS[0]   # one of KINEMATICS
+
+    @property
+    def axle_to_centre(self):
+        """AC = |F - R| / 2: the head's centre circles the axle by this radius as it turns."""
+        return 0.5 * abs(self.front - self.rear)
 
     @property
     def half_length(self):
@@ -104,6 +114,15 @@ def _get(mapping, key):
     return mapping.get(key)
 
 
+def _choice(node, path, field, choices):
+    """A plain (unquoted or quoted) string scalar that is one of `choices`."""
+    if not isinstance(node, yaml.ScalarNode) or node.value not in choices:
+        shown = node.value[:40] if isinstance(node, yaml.ScalarNode) else "a " + node.id
+        raise JudgeInputError(path, _line(node), field, "expected one of %s, got '%s'" %
+                              (", ".join(choices), shown))
+    return node.value
+
+
 def read_body(scenario_path):
     """The robot (robot.*) and sim.dt of a scenario file, defaults where keys are absent."""
     try:
@@ -139,12 +158,15 @@ def read_body(scenario_path):
         rear=number(rake, "rear", "robot.rake.rear", DEFAULT_REAR, 0, 10),
         width=number(rake, "width", "robot.rake.width", DEFAULT_WIDTH, 0, 10),
         hitch_spacing=number(robot, "hitch_spacing", "robot.hitch_spacing", DEFAULT_HITCH, 0, 10),
+        speed=number(robot, "speed", "robot.speed", DEFAULT_SPEED, 0, 1000),
         turn_rate=math.radians(number(robot, "turn_rate_deg", "robot.turn_rate_deg",
                                       DEFAULT_TURN_RATE_DEG, 0, 36000)),
         max_joint_angle=math.radians(number(robot, "max_joint_angle_deg",
                                             "robot.max_joint_angle_deg", DEFAULT_JOINT_DEG, 0,
                                             180)),
         dt=number(sim, "dt", "sim.dt", DEFAULT_DT, 0, 0.25),
+        kinematics=(_choice(robot["kinematics"], scenario_path, "robot.kinematics", KINEMATICS)
+                    if "kinematics" in robot else KINEMATICS[0]),
     )
 
 

@@ -66,3 +66,67 @@ def write_run(folder, frames, start=(0.0, 0.0, 0.0), steps=None, pan=None, scena
 def drive_straight(count, rakes=6, step=0.01):
     """Frames of a straight chain driving along +x from the origin."""
     return np.stack([straight_chain((k + 1) * step, 0.0, 0.0, rakes) for k in range(count)])
+
+
+def _pulled(follower, before, after, hitch):
+    """Where a trailer at `follower` ends when its hitch point moves straight from `before` to
+    `after`: the exact tractrix, tan(phi / 2) shrinking by exp(-s / hitch) for the angle phi
+    between the pull and the bar."""
+    ux, uy = after[0] - before[0], after[1] - before[1]
+    pulled = math.hypot(ux, uy)
+    if pulled == 0.0:
+        return follower
+    along = math.atan2(uy, ux)
+    bar = math.atan2(before[1] - follower[1], before[0] - follower[0])
+    phi = (bar - along + math.pi) % (2.0 * math.pi) - math.pi
+    phi = 2.0 * math.atan(math.tan(0.5 * phi) * math.exp(-pulled / hitch))
+    return (after[0] - hitch * math.cos(along + phi), after[1] - hitch * math.sin(along + phi))
+
+
+def trailer_frames(commands, rakes=6, hitch=HITCH, substeps=100, kick=None):
+    """Frames of a chain of passive trailers (every follower's centre moves only along its own
+    heading, the bar to its predecessor's centre), starting straight along +x behind the
+    origin. `commands` is a list of ("forward", metres) and ("turn", radians), one per step;
+    a forward step is cut into `substeps` straight pulls, each follower placed exactly on
+    its tractrix for its predecessor's chord (so the samples are a true tractrix to ~1e-12 m).
+    `kick` = (step, rake, metres): after that step, that rake is slid sideways by swinging it
+    round its predecessor, which the wheels forbid (give the last rake: its own hitch stays
+    exact, a follower behind it would be left at the wrong distance)."""
+    centres = [(-i * hitch, 0.0) for i in range(rakes)]
+    heading = 0.0
+    frames = []
+    for k, (kind, amount) in enumerate(commands):
+        if kind == "turn":
+            heading += amount
+        else:
+            for _ in range(substeps):
+                before = list(centres)
+                centres[0] = (centres[0][0] + amount / substeps * math.cos(heading),
+                              centres[0][1] + amount / substeps * math.sin(heading))
+                for i in range(1, rakes):
+                    centres[i] = _pulled(centres[i], before[i - 1], centres[i - 1], hitch)
+        if kick is not None and kick[0] == k:
+            i, slide = kick[1], kick[2]
+            px, py = centres[i - 1]
+            bar = math.atan2(centres[i][1] - py, centres[i][0] - px) + slide / hitch
+            centres[i] = (px + hitch * math.cos(bar), py + hitch * math.sin(bar))
+        frame = np.zeros((rakes, 3))
+        frame[:, :2] = centres
+        frame[0, 2] = heading
+        for i in range(1, rakes):
+            frame[i, 2] = math.atan2(centres[i - 1][1] - centres[i][1],
+                                     centres[i - 1][0] - centres[i][0])
+        frames.append(frame)
+    return np.stack(frames)
+
+
+def corner_commands(corners=3, turn=math.radians(60), step=0.01, straight=0.3):
+    """Drive `straight`, turn in place by `turn` at the full rate, ... `corners` times, drive."""
+    commands = []
+    for _ in range(corners):
+        commands += [("forward", step)] * int(round(straight / step))
+        whole = int(turn / (TURN_RATE * DT))
+        commands += [("turn", TURN_RATE * DT)] * whole
+        if turn - whole * TURN_RATE * DT > 0:
+            commands.append(("turn", turn - whole * TURN_RATE * DT))
+    return commands + [("forward", step)] * int(round(straight / step))

@@ -10,8 +10,8 @@ import sys
 import numpy as np
 import pytest
 
-from judge_helpers import (CLI, DT, HITCH, JUDGE, SOURCE_DIR, TURN_RATE, drive_straight,
-                           straight_chain, write_run)
+from judge_helpers import (CLI, DT, HITCH, JUDGE, SOURCE_DIR, TURN_RATE, corner_commands,
+                           drive_straight, straight_chain, trailer_frames, write_run)
 
 import body_judge  # noqa: E402  (tests/judge, put on sys.path by judge_helpers)
 from rect_geometry import penetration_depth, rectangle_corners  # noqa: E402
@@ -102,7 +102,7 @@ def test_a_straight_drive_is_clean_and_the_cli_exits_0(tmp_path):
 def test_a_turn_at_the_full_rate_is_clean_and_one_beyond_it_is_found(tmp_path):
     frames = []
     heading = 0.0
-    for k in range(40):
+    for k in range(30):   # 1.5 rad in all: the head's joint stays within 90 degrees
         heading += TURN_RATE * DT if k != 25 else TURN_RATE * DT + 1e-6
         chain = straight_chain(0.0, 0.0, 0.0)
         chain[0, 2] = heading
@@ -136,9 +136,9 @@ def test_turn_limits_scale_with_the_steps_a_thinned_trace_skips(tmp_path):
     frames = []
     for k in range(10):
         chain = straight_chain(0.0, 0.0, 0.0)
-        chain[0, 2] = 0.2 * (k + 1)   # 0.2 rad per row = 4 steps of 0.05
+        chain[0, 2] = 0.1 * (k + 1)   # 0.1 rad per row = 2 steps of 0.05 (1 rad: no joint limit)
         frames.append(chain)
-    folder, scenario = write_run(tmp_path / "thin", frames, steps=[4 * k + 3 for k in range(10)])
+    folder, scenario = write_run(tmp_path / "thin", frames, steps=[2 * k + 1 for k in range(10)])
     assert judge(folder, scenario)["clean"]
     folder, scenario = write_run(tmp_path / "dense", frames)
     assert judge(folder, scenario)["violations"]["turn_rate"]["frames"] == 10
@@ -222,6 +222,121 @@ def test_a_head_jumping_through_a_rake_between_frames_is_a_sweep_overlap(tmp_pat
     assert sweep["worst"] == pytest.approx(2 * A)
 
 
+def _turn_in_place(final_heading, rakes=6):
+    """Frames of the head turning in place at the full rate to `final_heading` (the last
+    step the remainder): only the head's joint changes."""
+    frames, heading = [], 0.0
+    while heading < final_heading:
+        heading = min(final_heading, heading + TURN_RATE * DT)
+        chain = straight_chain(0.0, 0.0, 0.0, rakes)
+        chain[0, 2] = heading
+        frames.append(chain)
+    return frames
+
+
+def test_the_head_turning_to_the_joint_limit_is_clean_and_beyond_it_is_found(tmp_path):
+    # To 90 degrees, and within the 1e-6 rad tolerance beyond (AllowedTurn's 1e-8 rad).
+    for name, final in (("exact", math.pi / 2), ("within", math.pi / 2 + 5e-7)):
+        folder, scenario = write_run(tmp_path / name, _turn_in_place(final))
+        assert judge(folder, scenario)["clean"], name
+    # 1.6 rad: over the limit from the 32nd turn step (step 31, 1.6 > pi/2) on.
+    folder, scenario = write_run(tmp_path / "beyond", _turn_in_place(1.6) + _turn_in_place(1.6)[-1:])
+    result = judge(folder, scenario)
+    assert kinds_found(result) == {"joint_limit"}
+    joint = result["violations"]["joint_limit"]
+    assert joint["frames"] == 2
+    assert joint["first"]["step"] == 31 and joint["first"]["joint"] == 1
+    assert joint["first"]["rakes"] == [0, 1]
+    assert joint["first"]["angle_rad"] == pytest.approx(1.6)
+    assert joint["worst"] == pytest.approx(1.6 - math.pi / 2)
+    cli = subprocess.run([sys.executable, JUDGE, str(folder), "--scenario", scenario],
+                         capture_output=True, text=True)
+    assert cli.returncode == 1 and "joint_limit" in cli.stdout
+
+
+def test_a_follower_joint_beyond_the_limit_names_its_rakes(tmp_path):
+    frames = list(drive_straight(5))
+    bent = frames[-1].copy()
+    bent[3, 2] = math.radians(95)   # rake 3 turned across: joints 3 (-95) and 4 (+95 degrees)
+    frames.append(bent)
+    folder, scenario = write_run(tmp_path / "run", frames)
+    result = judge(folder, scenario)
+    assert kinds_found(result) == {"joint_limit"}
+    joint = result["violations"]["joint_limit"]
+    assert joint["frames"] == 1
+    assert joint["first"]["step"] == 5 and joint["first"]["rakes"] == [2, 3]
+    assert joint["first"]["angle_rad"] == pytest.approx(-math.radians(95))
+
+
+def test_the_joint_limit_is_the_scenarios_and_90_degrees_when_absent(tmp_path):
+    frames = _turn_in_place(math.radians(50))
+    folder, scenario = write_run(tmp_path / "default", frames)
+    assert judge(folder, scenario)["clean"]
+    folder, scenario = write_run(tmp_path / "45", frames, scenario_extra="  max_joint_angle_deg: 45\n")
+    joint = judge(folder, scenario)["violations"]["joint_limit"]
+    assert joint["first"]["limit_rad"] == pytest.approx(math.radians(45))
+    # Turn steps of 0.05 rad: 0.80 rad is the first heading beyond 45 degrees (0.785).
+    assert joint["first"]["step"] == 15 and joint["frames"] == len(frames) - 15
+
+
+TRAILER = "  kinematics: trailer\n"
+
+
+def test_a_true_tractrix_chain_sampled_every_step_does_not_slip(tmp_path):
+    # Three 60-degree corners: the tail swings wide of the head's path, and every follower
+    # keeps to its own heading; the chord against the mean heading is off by <= 2e-5 m.
+    frames = trailer_frames(corner_commands())
+    folder, scenario = write_run(tmp_path / "run", frames, scenario_extra=TRAILER)
+    result = judge(folder, scenario)
+    assert result["clean"], kinds_found(result)
+    assert result["kinematics"] == "trailer"
+    assert result["slip_steps_checked"] == len(frames)   # the initial pose to frame 0 too
+
+
+def test_a_sideways_slide_of_a_millimetre_is_slip_for_a_trailer_only(tmp_path):
+    commands = corner_commands()
+    frames = trailer_frames(commands, kick=(70, 5, 0.001))   # the last rake, driving on
+    folder, scenario = write_run(tmp_path / "trailer", frames, scenario_extra=TRAILER)
+    result = judge(folder, scenario)
+    assert kinds_found(result) == {"slip"}
+    slip = result["violations"]["slip"]
+    assert slip["frames"] == 1
+    assert slip["first"]["step"] == 70 and slip["first"]["rake"] == 5
+    # The 1 mm swing plus the step along a heading turned by 1 mm / hitch: 1.07 mm.
+    assert slip["first"]["lateral_m"] == pytest.approx(0.001, rel=0.1)
+    assert slip["first"]["tolerance_m"] == body_judge.TOL_SLIP_M
+    # A slide within the tolerance passes.
+    frames = trailer_frames(commands, kick=(70, 5, 2e-5))
+    folder, scenario = write_run(tmp_path / "small", frames, scenario_extra=TRAILER)
+    assert judge(folder, scenario)["clean"]
+    # The paper's follow-the-leader followers slide at corners by design: not judged.
+    frames = trailer_frames(commands, kick=(70, 5, 0.001))
+    folder, scenario = write_run(tmp_path / "ftl", frames)
+    result = judge(folder, scenario)
+    assert result["clean"] and result["slip_steps_checked"] == 0
+    assert result["kinematics"] == "follow_the_leader"
+
+
+def test_the_slip_tolerance_grows_with_the_step_length(tmp_path):
+    # 0.05 m steps (1 m/s): the true tractrix's chords leave the mean heading by ~2e-3 m,
+    # which the scenario's speed allows for; the same samples at the default 0.2 m/s do not.
+    frames = trailer_frames(corner_commands(step=0.05))
+    folder, scenario = write_run(tmp_path / "fast", frames,
+                                 scenario_extra=TRAILER + "  speed: 1.0\n")
+    assert judge(folder, scenario)["clean"]
+    folder, scenario = write_run(tmp_path / "slow", frames, scenario_extra=TRAILER)
+    assert kinds_found(judge(folder, scenario)) == {"slip"}
+
+
+def test_slip_is_not_judged_across_the_rows_a_thinned_trace_skips(tmp_path):
+    frames = trailer_frames(corner_commands(), kick=(70, 5, 0.001))
+    keep = [k for k in range(len(frames)) if k % 2 == 1]   # --trace-stride 2: steps 1, 3, ...
+    folder, scenario = write_run(tmp_path / "thin", frames[keep], steps=keep,
+                                 scenario_extra=TRAILER)
+    result = judge(folder, scenario)
+    assert result["clean"] and result["slip_steps_checked"] == 0
+
+
 def test_the_simulators_self_collision_count_is_compared_when_result_json_has_it(tmp_path):
     clean = drive_straight(5)
     curled = list(clean) + [clean[-1].copy()]
@@ -257,6 +372,39 @@ def test_many_frames_and_rakes_are_judged_fast(tmp_path):
     folder, scenario = write_run(tmp_path / "run", frames)
     result = judge(folder, scenario)
     assert result["clean"] and result["states"] == 20001
+
+
+# --- suites: --traces and --merge ---------------------------------------------------------
+
+def _traces_report(tmp_path, name, runs):
+    """A `--traces --json` report of runs {stem: (frames, scenario_extra)}; returns its path."""
+    traces, dump = tmp_path / name / "traces", tmp_path / name / "dump"
+    dump.mkdir(parents=True)
+    for stem, (frames, extra) in runs.items():
+        _, scenario = write_run(traces / stem, frames, scenario_extra=extra)
+        os.replace(scenario, dump / (stem + ".yaml"))
+    cli = subprocess.run([sys.executable, JUDGE, "--traces", str(traces), "--dump", str(dump),
+                          "--json"], capture_output=True, text=True)
+    assert cli.returncode in (0, 1), cli.stderr
+    path = tmp_path / (name + ".json")
+    path.write_text(cli.stdout)
+    return path
+
+
+def test_merge_joins_reports_and_counts_the_new_kinds_per_planner(tmp_path):
+    slid = trailer_frames(corner_commands(), kick=(70, 5, 0.001))
+    bent = _turn_in_place(1.6)
+    first = _traces_report(tmp_path, "a", {"000__s__mcsb__s1": (drive_straight(5), ""),
+                                           "001__s__mcsb__s1": (bent, "")})
+    second = _traces_report(tmp_path, "b", {"002__s__bug2__s1": (slid, TRAILER)})
+    joined = tmp_path / "joined.json"
+    cli = subprocess.run([sys.executable, JUDGE, "--merge", str(first), str(second), "--out",
+                          str(joined)], capture_output=True, text=True)
+    assert cli.returncode == 1, cli.stderr
+    report = json.loads(joined.read_text())
+    assert report["totals"]["mcsb"]["joint_limit"] == 1 and report["totals"]["mcsb"]["runs"] == 2
+    assert report["totals"]["bug2"]["slip"] == 1
+    assert "joint_limit" in cli.stdout and "slip" in cli.stdout
 
 
 # --- bad input ----------------------------------------------------------------------------
@@ -298,6 +446,15 @@ def test_a_scenario_that_is_not_the_runs_is_refused(tmp_path):
     quoted.write_text("robot:\n  rakes: 6\n  rake: {width: \"0.06\"}\n")
     with pytest.raises(JudgeInputError, match=r"quoted\.yaml:3: robot\.rake\.width: expected a "):
         judge(folder, str(quoted))
+
+
+def test_an_unknown_kinematics_is_refused_with_its_line(tmp_path):
+    folder, _ = write_run(tmp_path / "run", drive_straight(5))
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot:\n  rakes: 6\n  kinematics: caterpillar\n")
+    with pytest.raises(JudgeInputError, match=r"bad\.yaml:3: robot\.kinematics: expected one of "
+                                              r"follow_the_leader, trailer, got 'caterpillar'"):
+        judge(folder, str(bad))
 
 
 def test_rows_with_the_wrong_field_count_and_empty_traces_are_errors(tmp_path):

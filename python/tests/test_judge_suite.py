@@ -10,7 +10,7 @@ from judge_helpers import CLI, SOURCE_DIR
 
 SCRIPT = os.path.join(SOURCE_DIR, "scripts", "judge-suite.sh")
 KINDS = ("self_overlap", "adjacent_overlap", "turn_rate", "pan_rate", "hitch", "sweep_overlap",
-         "sim_disagrees")
+         "joint_limit", "slip", "sim_disagrees")
 
 
 def test_judge_suite_benchmarks_and_judges_quick_in_shards(tmp_path):

@@ -11,6 +11,10 @@ Checks, on the initial pose and every frame (docs/body-judge.md):
   hitch             a neighbour's centre is not at chord distance hitch_spacing (+- TOL_M)
   sweep_overlap     between two frames, rakes interpolated at SWEEP_SUBSTEPS - 1 inner
                     instants overlap a non-adjacent rake
+  joint_limit       a joint |wrap(heading(i-1) - heading(i))| exceeds max_joint_angle
+                    (+ TOL_JOINT_RAD)
+  slip              (robot.kinematics: trailer only) a follower's centre moved sideways to its
+                    heading between two frames one step apart (> TOL_SLIP_M)
 
 Usage:
   body_judge.py RUN_DIR --scenario SCENARIO.yaml [--json]
@@ -39,9 +43,33 @@ from run_reader import JudgeInputError, read_run  # noqa: E402
 
 TOL_M = 1e-9
 TOL_RAD = 1e-9
+# The joint limit is enforced by Chain::AllowedTurn, which bisects the largest turn only to
+# 1e-8 rad, and near a right-angle corner (the singular placement of docs/robot.md, "Why at
+# most 90 degrees per joint") rounding of 1e-16 m moves a follower's joint by ~1e-8 rad. A
+# hundred times that still finds any real excess (a turn step is 0.05 rad).
+TOL_JOINT_RAD = 1e-6
+# Trailer followers move along their heading, so between two frames one step apart a
+# follower's chord d lies along the mean of its two headings up to the change of its path's
+# curvature: it leaves the trapezoidal mean heading sideways by ~kappa' d^3 / 12 (a circle
+# arc's chord is exactly along it; the d * dtheta^2 / 8 of an arc's sagitta is an upper
+# bound, not the size). A trailer pulled straight by D at a joint phi has d = D cos(phi) and
+# kappa' = tan(phi) / (L^2 cos^2(phi)), so kappa' d^3 / 12 = sin(phi) D^3 / (12 L^2): at most
+# 2.0e-5 m for D = v * dt = 0.01 m and the hitch L = 0.065 m (1.96e-5 m measured on an exact
+# tractrix chain through 90-degree corners). The simulator's ~1 mm sub-steps add about
+# h * dtheta / 2 <= 7.7e-5 m with a first-order (projection) step (5.2e-5 m on that chain).
+# The slides this check is for are millimetres or more (judged as trailers, the canonical
+# follow-the-leader runs slide by up to 1.3 cm in one step in the median run). So the
+# tolerance is TOL_SLIP_M, or SLIP_MARGIN times the chord term when that is larger (steps
+# longer than ~0.01 m at the default hitch; 0.0123 m at 1 m/s: coarse, but sound).
+TOL_SLIP_M = 1e-4
+SLIP_MARGIN = 5.0
 SWEEP_SUBSTEPS = 4          # inner instants at 1/4, 2/4, 3/4 of each step
 CHUNK_ELEMENTS = 1 << 20    # frames x pairs judged per numpy call (bounds memory)
-KINDS = ("self_overlap", "adjacent_overlap", "turn_rate", "pan_rate", "hitch", "sweep_overlap")
+KINDS = ("self_overlap", "adjacent_overlap", "turn_rate", "pan_rate", "hitch", "sweep_overlap",
+         "joint_limit", "slip")
+# The model whose followers may not slip (run_reader.KINEMATICS); the paper's
+# follow_the_leader followers slide sideways at every corner of the head's path by design.
+NON_HOLONOMIC = "trailer"
 
 
 class KindReport:
@@ -129,7 +157,63 @@ def judge_run(run):
 
     _hitch_check(reports["hitch"], states, body.hitch_spacing, at_state)
     _sweep(reports["sweep_overlap"], run, states, far, a, b)
-    return reports, len(states)
+    _joint_check(reports["joint_limit"], states, body.max_joint_angle, at_state)
+    slip_steps = 0
+    if body.kinematics == NON_HOLONOMIC:
+        slip_steps = _slip_check(reports["slip"], run, states, step_gap)
+    return reports, len(states), slip_steps
+
+
+def _joint_check(report, states, limit, describe):
+    """The joint limit: joint i (i = 1..N-1, i = 1 the head's) is heading(i-1) - heading(i),
+    the short way round, and its size may not exceed `limit` in any state."""
+    if states.shape[1] < 2:
+        return
+    joint = wrap_angle(states[:, :-1, 2] - states[:, 1:, 2])   # (S, N-1): column j is joint j+1
+    excess = np.abs(joint) - limit
+    bad = excess > TOL_JOINT_RAD
+    rows = np.nonzero(bad.any(axis=1))[0]
+    if rows.size:
+        r = int(rows[0])
+        j = int(np.argmax(np.where(bad[r], excess[r], -np.inf)))
+        first = describe(r)
+        first.update({"joint": j + 1, "rakes": [j, j + 1], "angle_rad": float(joint[r, j]),
+                      "limit_rad": float(limit)})
+        report.add(int(rows.size), float(excess[bad].max()), first)
+
+
+def slip_tolerance(body):
+    """The lateral motion [m] a trailer follower may show in one step (TOL_SLIP_M above):
+    D is the most a predecessor's centre moves in a step, driving (v * dt) or, for the head's
+    centre off its axle, turning in place (AC * omega * dt)."""
+    most = max(body.speed, body.axle_to_centre * body.turn_rate) * body.dt
+    return max(TOL_SLIP_M, SLIP_MARGIN * most ** 3 / (12.0 * body.hitch_spacing ** 2))
+
+
+def _slip_check(report, run, states, step_gap):
+    """The wheel constraint of a trailer: between two states one step apart, every
+    follower's centre displacement lies along the mean of its two headings; the lateral
+    component may not exceed slip_tolerance. Rows further apart (a thinned trace) are
+    skipped: over several steps the chord of a curved path leaves the mean heading by the
+    cube of the distance, more than a useful tolerance. Returns the number of steps judged."""
+    if states.shape[1] < 2:
+        return 0
+    tolerance = slip_tolerance(run.body)
+    one_step = np.nonzero(step_gap == 1)[0]   # state k -> k + 1 for these k
+    s0, s1 = states[one_step, 1:], states[one_step + 1, 1:]   # followers only
+    mean = s0[:, :, 2] + 0.5 * wrap_angle(s1[:, :, 2] - s0[:, :, 2])
+    dx, dy = s1[:, :, 0] - s0[:, :, 0], s1[:, :, 1] - s0[:, :, 1]
+    lateral = np.abs(np.cos(mean) * dy - np.sin(mean) * dx)   # (K, N-1)
+    bad = lateral > tolerance
+    rows = np.nonzero(bad.any(axis=1))[0]
+    if rows.size:
+        r = int(rows[0])
+        f = int(np.argmax(np.where(bad[r], lateral[r], -np.inf)))
+        step, t = _step_and_time(run, int(one_step[r]) + 1)
+        report.add(int(rows.size), float(lateral[bad].max()),
+                   {"step": step, "time_s": t, "rake": f + 1, "lateral_m": float(lateral[r, f]),
+                    "moved_m": float(np.hypot(dx[r, f], dy[r, f])), "tolerance_m": tolerance})
+    return int(one_step.size)
 
 
 def _hitch_check(report, states, hitch, describe):
@@ -212,7 +296,7 @@ def agrees_with_simulator(run, reports):
     return (count > 0) == any(reports[kind].frames for kind in BODY_CONTACT_KINDS)
 
 
-def summary(run, reports, states, seconds):
+def summary(run, reports, states, slip_steps, seconds):
     """The JSON summary of one run."""
     return {
         "simulator_self_collisions": run.result.get("collisions_self"),
@@ -226,6 +310,8 @@ def summary(run, reports, states, seconds):
         "clean": all(reports[kind].frames == 0 for kind in KINDS),
         "violations": {kind: reports[kind].as_dict() for kind in KINDS},
         "pan_checked": run.pan is not None,
+        "kinematics": run.body.kinematics,
+        "slip_steps_checked": slip_steps,
         "judge_seconds": seconds,
     }
 
@@ -233,8 +319,8 @@ def summary(run, reports, states, seconds):
 def judge_folder(folder, scenario_path):
     begin = time.perf_counter()
     run = read_run(folder, scenario_path)
-    reports, states = judge_run(run)
-    return summary(run, reports, states, time.perf_counter() - begin)
+    reports, states, slip_steps = judge_run(run)
+    return summary(run, reports, states, slip_steps, time.perf_counter() - begin)
 
 
 def format_text(result):

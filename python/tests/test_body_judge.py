@@ -404,7 +404,33 @@ def test_merge_joins_reports_and_counts_the_new_kinds_per_planner(tmp_path):
     report = json.loads(joined.read_text())
     assert report["totals"]["mcsb"]["joint_limit"] == 1 and report["totals"]["mcsb"]["runs"] == 2
     assert report["totals"]["bug2"]["slip"] == 1
-    assert "joint_limit" in cli.stdout and "slip" in cli.stdout
+    assert report["kinds_not_judged"] == {}
+    assert "joint_limit" in cli.stdout and "slip" in cli.stdout and "not judged" not in cli.stdout
+
+
+def test_merge_takes_reports_older_than_the_new_kinds_and_says_so(tmp_path):
+    path = _traces_report(tmp_path, "a", {"000__s__mcsb__s1": (drive_straight(5), "")})
+    old = json.loads(path.read_text())
+    for run in old["runs"]:   # as the judge wrote them before joint_limit, slip and issue 10
+        for key in ("agrees_with_simulator", "simulator_self_collisions", "kinematics",
+                    "slip_steps_checked"):
+            del run[key]
+        del run["violations"]["joint_limit"], run["violations"]["slip"]
+    path.write_text(json.dumps(old))
+    joined = tmp_path / "joined.json"
+    cli = subprocess.run([sys.executable, JUDGE, "--merge", str(path), "--out", str(joined)],
+                         capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stdout + cli.stderr
+    assert "not judged: joint_limit in 1 runs" in cli.stdout
+    assert "not judged: slip in 1 runs" in cli.stdout
+    assert json.loads(joined.read_text())["kinds_not_judged"] == {"joint_limit": 1, "slip": 1}
+    # Something that is not a judge report at all fails clearly (exit 2), naming the file.
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"runs": [{"run": "x"}], "seconds": 1}))
+    cli = subprocess.run([sys.executable, JUDGE, "--merge", str(bad)], capture_output=True,
+                         text=True)
+    assert cli.returncode == 2
+    assert "bad.json: runs[0]: not a judged run (missing rakes, states" in cli.stderr
 
 
 # --- bad input ----------------------------------------------------------------------------

@@ -326,12 +326,12 @@ def judge_folder(folder, scenario_path):
 def format_text(result):
     lines = ["%s: %s (%d states, %d rakes)" % (result["run"], "clean" if passed(result) else
                                                 "VIOLATIONS", result["states"], result["rakes"])]
-    if result["agrees_with_simulator"] is False:
+    if result.get("agrees_with_simulator") is False:   # absent before the comparison existed
         lines.append("  the simulator reports %d self collisions" %
                      result["simulator_self_collisions"])
     for kind in KINDS:
-        v = result["violations"][kind]
-        if v["frames"]:
+        v = result["violations"].get(kind)   # absent in reports older than the kind
+        if v and v["frames"]:
             lines.append("  %-16s %6d  worst %.3g  first %s" %
                          (kind, v["frames"], v["worst"], json.dumps(v["first"])))
     return "\n".join(lines)
@@ -360,7 +360,7 @@ def judge_traces(traces_dir, dump_dir):
 
 def passed(result):
     """Clean, and not contradicting the simulator's self-collision report."""
-    return result["clean"] and result["agrees_with_simulator"] is not False
+    return result["clean"] and result.get("agrees_with_simulator") is not False
 
 
 def totals(results):
@@ -368,13 +368,14 @@ def totals(results):
     "sim_disagrees": runs where the simulator's collisions_self says otherwise}}."""
     table = {}
     for stem, result in results:
-        row = table.setdefault(planner_of_stem(stem, result["planner"]),
+        row = table.setdefault(planner_of_stem(stem, result.get("planner")),
                                dict({"runs": 0, "sim_disagrees": 0},
                                     **{kind: 0 for kind in KINDS}))
         row["runs"] += 1
         for kind in KINDS:
-            row[kind] += 1 if result["violations"][kind]["frames"] else 0
-        row["sim_disagrees"] += 1 if result["agrees_with_simulator"] is False else 0
+            v = result["violations"].get(kind)   # absent in reports older than the kind
+            row[kind] += 1 if v and v["frames"] else 0
+        row["sim_disagrees"] += 1 if result.get("agrees_with_simulator") is False else 0
     return table
 
 
@@ -389,20 +390,40 @@ def format_totals(table):
     return "\n".join(lines)
 
 
+def _read_report(path):
+    """One --traces --json report; its runs must have what totals() and format_text() read."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            report = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        raise JudgeInputError(path, 0, "", "not a judge report: %s" % e) from None
+    if not (isinstance(report, dict) and isinstance(report.get("runs"), list) and
+            isinstance(report.get("seconds"), (int, float))):
+        raise JudgeInputError(path, 0, "", "not a judge report: no 'runs' list and 'seconds'")
+    for k, run in enumerate(report["runs"]):
+        missing = [key for key in ("run", "rakes", "states", "clean", "violations")
+                   if key not in run]
+        if missing or not isinstance(run["violations"], dict):
+            raise JudgeInputError(path, 0, "runs[%d]" % k, "not a judged run (missing %s)" %
+                                  ", ".join(missing or ["violations as a mapping"]))
+    return report
+
+
 def merge_reports(paths):
     """The --json outputs of several `--traces` judgements (e.g. one per shard) as one:
-    {"runs": [...], "totals": {planner: {...}}, "seconds": total}."""
+    {"runs": [...], "totals": {planner: {...}}, "seconds": total,
+    "kinds_not_judged": {kind: runs whose report predates that kind}}. A report from an
+    older judge lacks the newer kinds: they count as not violated there, and
+    kinds_not_judged says in how many runs."""
     runs, seconds = [], 0.0
     for path in paths:
-        try:
-            with open(path, encoding="utf-8") as f:
-                report = json.load(f)
-        except (OSError, json.JSONDecodeError) as e:
-            raise JudgeInputError(path, 0, "", "not a judge report: %s" % e) from None
+        report = _read_report(path)
         runs.extend(report["runs"])
         seconds += report["seconds"]
     pairs = [(os.path.basename(r["run"]), r) for r in runs]
-    return {"runs": runs, "totals": totals(pairs), "seconds": seconds}
+    not_judged = {kind: sum(kind not in r["violations"] for r in runs) for kind in KINDS}
+    return {"runs": runs, "totals": totals(pairs), "seconds": seconds,
+            "kinds_not_judged": {k: n for k, n in not_judged.items() if n}}
 
 
 def main(argv=None):
@@ -431,6 +452,9 @@ def main(argv=None):
                 if not passed(result):
                     print(format_text(result))
             print(format_totals(joined["totals"]))
+            for kind, count in joined["kinds_not_judged"].items():
+                print("not judged: %s in %d runs (their reports are older than the kind)" %
+                      (kind, count))
             runs = joined["runs"]
             print("judged %d runs, %d states in %.1f s (%.0f states/s); %d clean" %
                   (len(runs), sum(r["states"] for r in runs), joined["seconds"],

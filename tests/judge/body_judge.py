@@ -14,7 +14,8 @@ Checks, on the initial pose and every frame (docs/body-judge.md):
   joint_limit       a joint |wrap(heading(i-1) - heading(i))| exceeds max_joint_angle
                     (+ TOL_JOINT_RAD)
   slip              (robot.kinematics: trailer only) a follower's centre moved sideways to its
-                    heading between two frames one step apart (> TOL_SLIP_M)
+                    heading between two frames one step apart (> slip_tolerance: TOL_SLIP_M,
+                    more for steps longer than ~0.01 m)
 
 Usage:
   body_judge.py RUN_DIR --scenario SCENARIO.yaml [--json]

@@ -101,7 +101,7 @@ centibug_module(centibug_sensor SOURCES sensor/beam_faults.cc sensor/beam_table.
 target_link_libraries(centibug_sensor PUBLIC centibug_world)
 centibug_module(centibug_robot SOURCES
   robot/chain.cc robot/drive_on.cc robot/path.cc robot/rake.cc
-  robot/rigid_hitch.cc)
+  robot/rigid_hitch.cc robot/chain_trailer.cc robot/trailer.cc)
 target_link_libraries(centibug_robot PUBLIC centibug_core)
 centibug_module(centibug_planners SOURCES
   planners/boundary_registry.cc planners/bug1.cc planners/bug2.cc planners/bug_base.cc
@@ -114,6 +114,7 @@ centibug_module(centibug_planners SOURCES
   planners/common/point_memory.cc planners/common/scan_features.cc
   planners/common/scan_filter.cc planners/common/steering.cc
   planners/common/sub_goals.cc planners/common/sudden_point_bug.cc
+  planners/common/trailer_sweep.cc
   planners/common/virtual_obstacle.cc)
 target_link_libraries(centibug_planners PUBLIC centibug_sensor centibug_robot)
 centibug_module(centibug_sim SOURCES

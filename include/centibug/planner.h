@@ -35,13 +35,17 @@ struct Observation {
   double allowed_turn_ccw = 0;     ///< [rad] largest CCW head turn the joint limit permits now
   double allowed_turn_cw = 0;      ///< [rad] largest CW head turn (positive number)
   double reversible_distance = 0;  ///< [m] how far the chain can back along its own path
+  /// The last step's reverse was cut short: backing further would jack-knife the passive
+  /// trailers past the joint limit (robot.kinematics trailer only).
+  bool reverse_jackknifed = false;
 };
 
 enum class CommandType {
   kStop,     ///< stand still this step
   kTurn,     ///< turn the head in place by `amount` [rad], + = CCW
   kForward,  ///< drive forward `amount` [m] along the head's heading
-  kReverse,  ///< back `amount` [m] along the travelled path (the whole chain retraces it)
+  kReverse,  ///< back `amount` [m] along the travelled path (the head retraces it; under
+             ///< follow_the_leader the whole chain does, trailers are pushed and may jack-knife)
   kPan,      ///< pan the sensor to `amount` [rad] relative to the head heading
 };
 

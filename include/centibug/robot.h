@@ -1,4 +1,5 @@
-// The centipede: a chain of rakes with exact follow-the-leader kinematics (M2, M7).
+// The centipede: a chain of rakes with exact follow-the-leader kinematics (M2, M7), or with
+// passive trailer hitches (docs/robot.md, "Trailer kinematics").
 #pragma once
 
 #include <vector>
@@ -38,6 +39,20 @@ inline bool HasOdometryNoise(const OdometryNoiseDef& def) {
   return def.per_metre > 0.0 || def.per_radian > 0.0;
 }
 
+/// How the followers move (docs/robot.md).
+enum class Kinematics {
+  /// The paper's model (M2): every follower's centre rides on the head's path, one straight
+  /// hitch spacing behind its predecessor; no off-tracking.
+  kFollowTheLeader,
+  /// Passive on-axle trailers: each follower is pulled by its predecessor's centre through a
+  /// rigid bar of hitch_spacing and rolls only along its own heading (the N-trailer system,
+  /// Altafini 2001; each follower's centre traces a tractrix): the tail cuts corners.
+  kTrailer,
+};
+
+/// "follow_the_leader" / "trailer" (the scenario's robot.kinematics).
+const char* KinematicsName(Kinematics kinematics);
+
 /// The whole robot. Defaults approximate the Tamiya 70230 centipede kit (about 0.4 m long);
 /// see docs/robot.md.
 struct ChainDef {
@@ -50,6 +65,7 @@ struct ChainDef {
   double max_joint_angle = kPi / 2.0;
   /// What the planner's observed poses drift by; the simulator moves and judges the true chain.
   OdometryNoiseDef odometry;
+  Kinematics kinematics = Kinematics::kFollowTheLeader;
 };
 
 /// The largest joint limit Omega [rad] a chain of these rakes can use: at most pi/2 (beyond
@@ -100,30 +116,54 @@ class Path {
 struct ReverseMotion {
   double moved = 0.0;   ///< [m] >= 0, backed along the path
   double turned = 0.0;  ///< [rad] signed head turn made to face along the path
+  /// Passive trailers only: the chain could not back (or turn to back) as far as asked,
+  /// because its trailers would have jack-knifed past the joint limit.
+  bool jackknife = false;
+};
+
+/// A pose of every rake part-way through the last move, and how far through it [0, 1].
+struct MidMovePoses {
+  double fraction = 0.0;
+  std::vector<Pose2> rakes;
 };
 
 /// Chain state. The head's centre moves along a path (stop-turn-go: straight segments,
-/// turns in place). Rake i's centre sits exactly on that path (zero off-tracking), behind its
-/// predecessor's centre at a straight distance of hitch_spacing (a rigid hitch: the first
-/// such point walking back along the path); its heading points along that chord. The path
-/// starts with a straight stretch behind the head, so the chain starts straight.
+/// turns in place). A follower's heading points from its centre to its predecessor's, which
+/// is always a straight hitch_spacing away.
+/// - follow_the_leader: rake i's centre sits exactly on that path (zero off-tracking), the
+///   first point behind its predecessor's centre at that straight distance (a rigid hitch).
+/// - trailer: each follower is towed by its predecessor (robot_detail::Tow, integrated in
+///   sub-steps of at most 1 mm): followers leave the path and the tail cuts corners.
+/// The path starts with a straight stretch behind the head, so the chain starts straight.
 class Chain {
  public:
   /// Straight chain behind `head_start` (centre [m], heading [rad]). Throws
   /// std::invalid_argument for rakes < 1 or hitch_spacing <= 0 (validated input never has them).
   Chain(const ChainDef& def, const Pose2& head_start);
+  /// A trailer chain at `rakes` (every rake's centre pose, head first, as observed): what a
+  /// planner predicts its own train with. The head's path behind it is a straight stretch,
+  /// `reversible` [m] >= 0 longer than the chain, so the head can back that far along its
+  /// heading. Throws std::invalid_argument unless def.kinematics is kTrailer and there is one
+  /// pose per rake.
+  Chain(const ChainDef& def, const std::vector<Pose2>& rakes, double reversible = 0.0);
 
   const ChainDef& def() const { return def_; }
   int size() const { return def_.rakes; }
   /// Centre pose of rake i (0 = head).
   Pose2 RakePose(int i) const;
   std::vector<Pose2> RakePoses() const;
-  /// Arc length [m] along path() of every rake's centre, head first.
+  /// Arc length [m] along path() of every rake's centre, head first (follow_the_leader;
+  /// under trailer only the head's, the others are off the path).
   const std::vector<double>& RakeArcs() const { return rake_arcs_; }
   /// The poses the rakes would have with the head at arc `head_arc` of the path as it is
   /// (between the tail's start and the path's end), heading `head_heading`: where the chain
   /// was or is during a move along it (the simulator's swept test splits steps with them).
+  /// follow_the_leader only (a trailer's followers depend on how the head got there).
   std::vector<Pose2> RakePosesAt(double head_arc, double head_heading) const;
+  /// Trailer only: the poses every 2.5 mm or so of the head's last Forward or Reverse
+  /// (neither end), for the simulator's swept test; empty after a turn or under
+  /// follow_the_leader.
+  const std::vector<MidMovePoses>& MidMove() const { return mid_move_; }
   Polygon RakePolygon(int i) const;
   Pose2 Head() const { return RakePose(0); }
   /// Sensor pan relative to the head's heading [rad].
@@ -139,11 +179,16 @@ class Chain {
   /// Largest turn [rad] the head may make now in the direction of `sign` (+1 CCW, -1 CW)
   /// such that no joint (the head's nor any follower's) exceeds max_joint_angle, neither
   /// during the turn nor ever after while the chain then drives straight on along the new
-  /// heading. To 1e-8 rad (see chain.cc and docs/robot.md; next to a right-angle corner, a
-  /// singular place of the rigid hitch, joints are known to about 1e-8 rad). Unlimited (pi)
-  /// for a single rake or a max_joint_angle of pi or more.
+  /// heading. follow_the_leader: to 1e-8 rad (see chain.cc and docs/robot.md; next to a
+  /// right-angle corner, a singular place of the rigid hitch, joints are known to about
+  /// 1e-8 rad). trailer: exactly the turn that keeps the spread of all headings within
+  /// max_joint_angle (robot_detail::HeadingSpread; sufficient, and it never binds a straight
+  /// chain before the head's joint does). Unlimited (pi) for a single rake or a
+  /// max_joint_angle of pi or more.
   double AllowedTurn(int sign) const;
-  /// How far the chain can back along its own path [m] before the tail's start.
+  /// How far the head can back along its own path [m] before the tail's start: under
+  /// follow_the_leader the whole chain retraces it; a trailer train may jack-knife sooner
+  /// (Reverse says so).
   double ReversibleDistance() const;
   /// Head arc-length position along the path [m].
   double s() const { return s_; }
@@ -157,7 +202,9 @@ class Chain {
   /// not face along the path segment behind it (it turned in place, or it reached a corner
   /// of its path), it turns toward that direction by at most max_turn [rad] and does not
   /// move; otherwise it backs by up to distance >= 0 [m], never past that segment's start
-  /// nor past ReversibleDistance.
+  /// nor past ReversibleDistance. Under trailer the head retraces its path the same way and
+  /// pushes its trailers, which swing out; the move (or the turn) stops where the spread of
+  /// headings would pass max_joint_angle, and `jackknife` says it was cut short.
   ReverseMotion Reverse(double distance, double max_turn);
   /// Pans the sensor by delta [rad], clamped to +-pan_limit; returns the pan made.
   double Pan(double delta, double pan_limit);
@@ -179,12 +226,24 @@ class Chain {
   /// The head and the next two rakes lie on one straight segment of the path.
   bool FrontOnOneSegment() const;
 
+  bool IsTrailer() const { return def_.kinematics == Kinematics::kTrailer; }
+  // Trailer kinematics (chain_trailer.cc).
+  double TrailerAllowedTurn(int sign) const;
+  /// Moves the head's centre straight from where it is by `displacement` [m] in sub-steps,
+  /// towing the trailers, and records mid_move_. With `limit_spread`, stops before the
+  /// heading spread would pass the joint limit; returns the fraction of the move made.
+  double TowHead(Vec2 displacement, bool limit_spread);
+  ReverseMotion TrailerReverse(double distance, double max_turn);
+
   ChainDef def_;
   Path path_;
   double s_ = 0.0;
   std::vector<double> rake_arcs_;  ///< arc length of each rake's centre, head first
   double head_heading_ = 0.0;
   double pan_ = 0.0;
+  /// Trailer: every rake's centre pose (the head's entry kept equal to path_ / head_heading_).
+  std::vector<Pose2> trailer_poses_;
+  std::vector<MidMovePoses> mid_move_;
 };
 
 }  // namespace centibug

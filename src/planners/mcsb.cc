@@ -9,6 +9,7 @@
 #include "planners/common/decision_moves.h"
 #include "planners/common/enclosure.h"
 #include "planners/common/sub_goals.h"
+#include "planners/common/trailer_sweep.h"
 #include "planners/common/waypoints.h"
 
 namespace centibug::planners {
@@ -62,6 +63,9 @@ double McsbPlanner::ResetRules(const Problem& problem) {
   // range jump must exceed 5 sqrt(2) sigma to mean an edge. No noise: the paper's values.
   const double sigma = problem.sensor.noise_stddev;
   margin_ = params_.margin + kNoiseSigmas * sigma;
+  // Passive trailers cut corners: sub-goals keep that much more room, so that the head
+  // rounds an obstacle wide enough for its tail.
+  if (problem.chain.kinematics == Kinematics::kTrailer) margin_ += TrailerCornerCut(problem.chain);
   features_ = params_.features;
   features_.delta_d_min = std::max(features_.delta_d_min, kEdgeSigmas * std::sqrt(2.0) * sigma);
   proof_allowance_ = kNoiseSigmas * sigma;

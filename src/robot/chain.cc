@@ -1,5 +1,6 @@
 // Follow-the-leader chain kinematics with rigid hitches: every rake centre rides on the head's
-// path, one straight hitch spacing behind its predecessor.
+// path, one straight hitch spacing behind its predecessor. The trailer model's own parts are
+// in chain_trailer.cc.
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -32,10 +33,43 @@ Chain::Chain(const ChainDef& def, const Pose2& head_start)
   path_.Append(head_start.position);
   s_ = path_.Length();
   PlaceFollowers();
+  if (IsTrailer()) {
+    const Vec2 back = UnitFromAngle(head_heading_) * -def.hitch_spacing;
+    for (int i = 0; i < size(); ++i) {
+      trailer_poses_.push_back({head_start.position + back * static_cast<double>(i),
+                                head_heading_});
+    }
+  }
+}
+
+Chain::Chain(const ChainDef& def, const std::vector<Pose2>& rakes, double reversible)
+    : Chain(def, rakes.empty() ? Pose2{} : rakes.front()) {
+  if (!IsTrailer()) throw std::invalid_argument("Chain: poses are for a trailer chain only");
+  if (rakes.size() != static_cast<std::size_t>(def.rakes)) {
+    throw std::invalid_argument("Chain: one pose per rake expected");
+  }
+  if (reversible > 0.0) {
+    const Vec2 head = rakes.front().position;
+    path_.Clear();
+    path_.Append(head - UnitFromAngle(head_heading_) * (ChainLength(def) + reversible));
+    path_.Append(head);
+    s_ = path_.Length();
+    PlaceFollowers();
+  }
+  trailer_poses_ = rakes;
+  trailer_poses_.front().heading = head_heading_;
+}
+
+const char* KinematicsName(Kinematics kinematics) {
+  return kinematics == Kinematics::kTrailer ? "trailer" : "follow_the_leader";
 }
 
 // Rigid hitches: each follower one chord behind its predecessor (docs/robot.md).
 void Chain::PlaceFollowers() {
+  if (IsTrailer()) {
+    rake_arcs_.assign(1, s_);  // the followers are off the path, towed (chain_trailer.cc)
+    return;
+  }
   rake_arcs_.resize(static_cast<std::size_t>(size()));
   rake_arcs_[0] = s_;
   for (std::size_t i = 1; i < rake_arcs_.size(); ++i) {
@@ -46,12 +80,14 @@ void Chain::PlaceFollowers() {
 Pose2 Chain::RakePose(int i) const {
   assert(i >= 0 && i < size());
   const auto k = static_cast<std::size_t>(i);
+  if (IsTrailer()) return trailer_poses_[k];
   const Vec2 center = path_.PointAt(rake_arcs_[k]);
   if (i == 0) return {center, head_heading_};
   return {center, AngleOf(path_.PointAt(rake_arcs_[k - 1]) - center)};
 }
 
 std::vector<Pose2> Chain::RakePoses() const {
+  if (IsTrailer()) return trailer_poses_;
   std::vector<Pose2> poses;
   poses.reserve(static_cast<std::size_t>(size()));
   for (int i = 0; i < size(); ++i) poses.push_back(RakePose(i));
@@ -108,6 +144,7 @@ double Chain::AllowedTurn(int sign) const {
   const double omega = def_.max_joint_angle;
   // |WrapAngle(...)| <= pi, so a limit of pi or more never binds.
   if (size() == 1 || omega >= kPi) return kPi;
+  if (IsTrailer()) return TrailerAllowedTurn(sign);
   // Turning in place moves only the head: the headings that fit form one interval for as long
   // as the chain does not drive, so it is worked out once per place and direction.
   TurnRoom& room = sign >= 0 ? ccw_room_ : cw_room_;
@@ -152,6 +189,8 @@ double Chain::Turn(double delta) {
   const int sign = delta > 0.0 ? 1 : -1;
   const double made = sign * std::min(std::abs(delta), AllowedTurn(sign));
   head_heading_ = WrapAngle(head_heading_ + made);
+  if (IsTrailer()) trailer_poses_.front().heading = head_heading_;
+  mid_move_.clear();
   return made;
 }
 
@@ -164,6 +203,10 @@ double Chain::Forward(double distance) {
   // Track the path's own length (not s_ + distance) so that s_ never drifts off its end.
   s_ = path_.Length();
   PlaceFollowers();
+  if (IsTrailer()) {
+    TowHead(path_.PointAt(s_) - head, false);
+    trailer_poses_.front().position = path_.PointAt(s_);
+  }
   ccw_room_.valid = cw_room_.valid = false;
   return distance;
 }
@@ -175,6 +218,7 @@ double Chain::Forward(double distance) {
 ReverseMotion Chain::Reverse(double distance, double max_turn) {
   ReverseMotion motion;
   if (!std::isfinite(distance) || distance <= 0.0 || !(max_turn >= 0.0)) return motion;
+  if (IsTrailer()) return TrailerReverse(distance, max_turn);
   const double reversible = ReversibleDistance();
   if (reversible <= 0.0) return motion;
   const Path::Segment behind = path_.SegmentBehind(s_);

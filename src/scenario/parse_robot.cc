@@ -2,7 +2,9 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
 
+#include "centibug/errors.h"
 #include "centibug/range_sensor.h"
 #include "scenario/parse.h"
 #include "scenario/ranges.h"
@@ -65,7 +67,7 @@ OdometryNoiseDef ParseOdometry(const Field& odometry) {
 
 ChainDef ParseRobot(const Field& robot) {
   robot.ExpectKeys({"rakes", "rake", "hitch_spacing", "speed", "turn_rate_deg",
-                    "max_joint_angle_deg", "odometry"});
+                    "max_joint_angle_deg", "odometry", "kinematics"});
   ChainDef def;
   if (const std::optional<Field> rakes = robot.Optional("rakes")) {
     def.rakes = static_cast<int>(rakes->Integer(1, kMaxRakes));
@@ -78,6 +80,15 @@ ChainDef ParseRobot(const Field& robot) {
   def.max_joint_angle =
       DegreesOr(robot, "max_joint_angle_deg", def.max_joint_angle, Between(0, false, 90, true));
   CheckBodyFits(robot, def);
+  if (const std::optional<Field> kinematics = robot.Optional("kinematics")) {
+    const std::string name = kinematics->String();
+    if (name == "trailer") {
+      def.kinematics = Kinematics::kTrailer;
+    } else if (name != "follow_the_leader") {
+      kinematics->Fail("unknown kinematics '" + ClipValue(name) +
+                       "' (expected one of: follow_the_leader, trailer)");
+    }
+  }
   if (const std::optional<Field> odometry = robot.Optional("odometry")) {
     def.odometry = ParseOdometry(*odometry);
   }

@@ -101,6 +101,7 @@ struct StepMotion {
   double moved = 0.0;   // [m]
   double turned = 0.0;  // [rad], >= 0
   double panned = 0.0;  // [rad], >= 0
+  bool jackknife = false;  // a reverse cut short by the trailers' joint limit
 };
 
 // Executes at most one step's worth of `command`. A NaN, infinite or negative distance is a
@@ -128,6 +129,7 @@ StepMotion Execute(const MotionCommand& command, const Problem& problem, Chain& 
         const ReverseMotion back = chain.Reverse(std::min(amount, max_move), max_turn);
         motion.moved = back.moved;
         motion.turned = std::abs(back.turned);
+        motion.jackknife = back.jackknife;
       }
       break;
     case CommandType::kPan: {
@@ -163,6 +165,7 @@ struct Simulator::State {
   Pose2 sensor_pose;  // true sensor pose of the latest scan
   ContactSet contacts;  // (rake, obstacle) pairs in contact after the last step
   ContactSet self_contacts;  // (rake, rake) pairs overlapping after the last step
+  bool jackknifed = false;  // the last step's reverse was cut short (trailers)
   double t = 0.0;
   std::int64_t step = 0;
 };
@@ -256,6 +259,7 @@ void Simulator::CheckEndOrSense() {
   observation_.allowed_turn_ccw = s.chain.AllowedTurn(+1);
   observation_.allowed_turn_cw = s.chain.AllowedTurn(-1);
   observation_.reversible_distance = s.chain.ReversibleDistance();
+  observation_.reverse_jackknifed = s.jackknifed;
 }
 
 bool Simulator::Step() {
@@ -327,10 +331,17 @@ bool Simulator::Step(Decision decision) {
   frame.min_clearance = kClearanceCap;
   frame.min_clearance_moving = kClearanceCap;
 
-  // The step's poses: before, where a follower passes a corner of the path, after.
+  s.jackknifed = motion.jackknife;
+  // The step's poses: before, where a follower passes a corner of the path (towed trailers:
+  // every few millimetres of the move), after.
   std::vector<std::vector<Pose2>> stages = {before};
   std::vector<double> stage_times = {t};
-  if (motion.moved > 0.0) {
+  if (motion.moved > 0.0 && problem_.chain.kinematics == Kinematics::kTrailer) {
+    for (const MidMovePoses& mid : chain.MidMove()) {
+      stages.push_back(mid.rakes);
+      stage_times.push_back(t + (t_next - t) * mid.fraction);
+    }
+  } else if (motion.moved > 0.0) {
     const double s_after = chain.s();
     for (const double arc : CornerPassages(chain, s_before, s_after, arcs_before)) {
       stages.push_back(chain.RakePosesAt(arc, chain.Head().heading));

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "planners/common/decision_moves.h"
+#include "planners/common/trailer_sweep.h"
 #include "planners/common/waypoints.h"
 
 namespace centibug::planners {
@@ -49,6 +50,7 @@ void DecisionEngine::Reset(const Problem& problem) {
   waypoints_.clear();
   faced_at_.reset();
   goal_blocked_at_.reset();
+  jackknifed_.reset();
   mode_ = Deciding{};
   overlay_ = PlannerOverlay{};
   decisions_ = 0;
@@ -152,8 +154,12 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
 
 std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observation, FacingGoal&) {
   if (const auto turn = FaceGoalTurn(observation, problem_.goal, steer_.angle_tolerance)) {
-    // Not into its own body: then it decides from the heading it has.
-    if (!planner_common::StepMeetsOwnBody(observation, problem_, *turn)) return turn;
+    // Not into its own body, nor (trailers) toward a leg that would drag a trailer into
+    // something: then it decides from the heading it has, and may swing wide first.
+    if (!planner_common::StepMeetsOwnBody(observation, problem_, *turn) &&
+        !TrailerLegBlocked(observation, problem_.goal)) {
+      return turn;
+    }
   }
   faced_at_ = observation.rakes.front().position;
   mode_ = Deciding{};
@@ -177,6 +183,22 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
   if (state == SteerState::kMoving &&
       planner_common::StepMeetsOwnBody(observation, problem_, steer.command)) {
     state = SteerState::kBlocked;
+  }
+  // Passive trailers cut corners: the followers' predicted sweep must be clear as well.
+  if (state == SteerState::kMoving && problem_.chain.kinematics == Kinematics::kTrailer) {
+    if (!moving.body_checked) {
+      if (!TrailerLegBlocked(observation, target)) {
+        moving.body_checked = true;
+      } else if (const std::optional<MotionCommand> wide = SwingWide(observation, moving)) {
+        return wide;
+      } else {
+        state = SteerState::kBlocked;
+      }
+    }
+    if (state == SteerState::kMoving && steer.command.type == CommandType::kForward &&
+        TrailerStepBlocked(observation, steer.command.amount)) {
+      state = SteerState::kBlocked;
+    }
   }
   // Creeping to ease the joint limit. A target too close to reach that way would be circled
   // for ever: give it up once the creep has covered more than the chain's length.
@@ -205,6 +227,43 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
   return std::nullopt;
 }
 
+bool DecisionEngine::SamePose(const Pose2& a, const Pose2& b) {
+  return Distance(a.position, b.position) < kSamePlace &&
+         std::abs(WrapAngle(a.heading - b.heading)) < 1e-3;
+}
+
+bool DecisionEngine::TrailerLegBlocked(const Observation& observation, Vec2 target) const {
+  if (problem_.chain.kinematics != Kinematics::kTrailer) return false;
+  return TrailerSweepBlocked(observation, problem_, Known(), target, clearance());
+}
+
+// One step (or `distance`, if shorter) straight on along the head's heading.
+bool DecisionEngine::TrailerStepBlocked(const Observation& observation, double distance) const {
+  const Pose2& head = observation.rakes.front();
+  const double step = std::min(distance, problem_.chain.speed * problem_.dt);
+  return TrailerSweepBlocked(observation, problem_, Known(),
+                             head.position + UnitFromAngle(head.heading) * step, clearance());
+}
+
+// A truck driver's wide turn: while turning toward the target now would bring a trailer
+// into something known, drive on along the present heading (the head's corridor and the
+// followers' sweep of that nudge clear), up to twice the chain's length, then look again.
+std::optional<MotionCommand> DecisionEngine::SwingWide(const Observation& observation,
+                                                       Moving& moving) const {
+  const double nudge = steer_.nudge;
+  if (moving.swing + nudge > 2.0 * ChainLength(problem_.chain)) return std::nullopt;
+  const Pose2& head = observation.rakes.front();
+  const Vec2 ahead = head.position + UnitFromAngle(head.heading) * nudge;
+  const MotionCommand forward{CommandType::kForward, nudge};
+  if (CorridorBlocked(Known(), head.position, ahead, clearance()) ||
+      TrailerStepBlocked(observation, nudge) ||
+      planner_common::StepMeetsOwnBody(observation, problem_, forward)) {
+    return std::nullopt;
+  }
+  moving.swing += nudge;
+  return forward;
+}
+
 std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observation, Choosing&) {
   if (const std::optional<Choice> choice = Choose(observation)) {
     mode_ = Moving{choice->target, false, choice->then, 0.0};
@@ -230,6 +289,15 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
     } else {
       mode_ = Backing{escape->back_to, true};
     }
+    return std::nullopt;
+  }
+  // Backing jack-knifed twice at this very pose (not even the head turned in between):
+  // a third try would only repeat it.
+  if (Backtracks() && jackknifed_ && jackknifed_->times >= 2 &&
+      SamePose(jackknifed_->at, observation.rakes.front())) {
+    Finish(PlannerStatus::kStuck,
+           "cannot back to the last decision point with something untried: the passive "
+           "trailers would jack-knife");
     return std::nullopt;
   }
   if (Backtracks()) {
@@ -265,6 +333,14 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
 
 std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observation,
                                                     Backing& backing) {
+  // A train of passive trailers that would jack-knife cannot back further: decide from here.
+  if (observation.reverse_jackknifed) {
+    const Pose2& head = observation.rakes.front();
+    const bool again = jackknifed_ && SamePose(jackknifed_->at, head);
+    jackknifed_ = Jackknife{head, again ? jackknifed_->times + 1 : 1};
+    mode_ = Deciding{};
+    return std::nullopt;
+  }
   if (const auto reverse = ReverseTo(observation, backing.to_odometry)) return reverse;
   if (backing.for_room) {
     mode_ = Deciding{};  // a step back for room, not a return to an earlier decision point

@@ -60,6 +60,8 @@ class DecisionEngine : public Planner {
     bool to_goal = false;             ///< a leg toward the goal (not a sub-goal)
     std::optional<Vec2> then;         ///< where to go on to once there (after a via point)
     double creep = 0.0;               ///< [m] crept toward `target` to ease the joint limit
+    bool body_checked = false;        ///< trailers: the followers' sweep of this leg is clear
+    double swing = 0.0;               ///< [m] trailers: driven on first to swing wide
   };
   struct Choosing {};                 ///< the candidates are collected: pick one or escape
   struct Waiting {};                  ///< stood still one step for moving obstacles
@@ -178,6 +180,12 @@ class DecisionEngine : public Planner {
   std::optional<MotionCommand> Handle(const Observation& observation, Deciding&);
   std::optional<MotionCommand> Handle(const Observation& observation, FacingGoal&);
   std::optional<MotionCommand> Handle(const Observation& observation, Moving& moving);
+  std::optional<MotionCommand> SwingWide(const Observation& observation, Moving& moving) const;
+  /// Trailers: turning to face `target` and driving toward it would drag a follower into
+  /// something known (TrailerSweepBlocked); always false under follow_the_leader.
+  bool TrailerLegBlocked(const Observation& observation, Vec2 target) const;
+  /// Trailers: one step straight on (at most `distance` [m]) would.
+  bool TrailerStepBlocked(const Observation& observation, double distance) const;
   std::optional<MotionCommand> Handle(const Observation& observation, Choosing&);
   std::optional<MotionCommand> Handle(const Observation& observation, Waiting&);
   std::optional<MotionCommand> Handle(const Observation& observation, Panning& panning);
@@ -194,6 +202,13 @@ class DecisionEngine : public Planner {
   std::vector<Waypoint> waypoints_;
   std::optional<Vec2> faced_at_;         ///< where the head last turned toward the goal
   std::optional<Vec2> goal_blocked_at_;  ///< where a move toward the goal was last blocked
+  /// Trailers: where backing last jack-knifed, and how many times in a row at that pose.
+  struct Jackknife {
+    Pose2 at;
+    int times = 0;
+  };
+  std::optional<Jackknife> jackknifed_;
+  static bool SamePose(const Pose2& a, const Pose2& b);
   Mode mode_;
   PlannerOverlay overlay_;
   int decisions_ = 0;             ///< decisions made this run (MaxDecisions)

@@ -1,0 +1,33 @@
+// Safety of a leg for a train of passive trailers (robot.kinematics trailer): the followers
+// leave the head's path and cut corners, so the head's corridor (M5) no longer covers them.
+#pragma once
+
+#include "centibug/planner.h"
+#include "planners/common/corridor.h"
+
+namespace centibug::planners {
+
+/// [m] How far past a turn the followers' sweep is predicted: by then each has settled onto
+/// the head's straight line to within a small fraction of its off-tracking (the tractrix
+/// decays as exp(-s / h) per link), and the head's corridor covers the rest of the leg.
+double TrailerSettleDistance(const ChainDef& chain);
+
+/// [m] How far the worst follower cuts inside a corner of the head's path when the head of
+/// a straight train turns in place by the whole joint limit and drives on: the off-tracking
+/// a planner keeps in hand round corners (0.074 m for the default 6-rake chain at 90 degrees).
+/// Worked out with the robot's own model (Chain, trailer kinematics); 0 for one rake.
+double TrailerCornerCut(const ChainDef& chain);
+
+/// Whether the train at the observed poses, its head turned in place toward `target` (as
+/// far as the joint limit lets it) and then driven straight on toward it, up to the target or
+/// TrailerSettleDistance, brings any follower's circle of `radius` closer to a known point
+/// than it already is and within `radius` (CorridorBlocked per follower, every 2 cm of the
+/// head's drive). A turn the joint limit cuts short is predicted as that shorter turn and a
+/// straight drive: SteerTo creeps and turns again instead, which keeps the train further
+/// inside the turn, so the prediction errs toward the open side (measured in
+/// docs/robot.md). The prediction uses the robot's own model (Chain with trailer kinematics)
+/// from its own poses: sensor-based.
+bool TrailerSweepBlocked(const Observation& observation, const Problem& problem,
+                         const KnownPoints& known, Vec2 target, double radius);
+
+}  // namespace centibug::planners

@@ -32,6 +32,7 @@ def observation_dict(observation):
         "allowed_turn_ccw": observation.allowed_turn_ccw,
         "allowed_turn_cw": observation.allowed_turn_cw,
         "reversible_distance": observation.reversible_distance,
+        "reverse_jackknifed": observation.reverse_jackknifed,
     }
 
 

@@ -168,7 +168,10 @@ void BindTypes(py::module_& m) {
                              })
       .def_readonly("allowed_turn_ccw", &Observation::allowed_turn_ccw)
       .def_readonly("allowed_turn_cw", &Observation::allowed_turn_cw)
-      .def_readonly("reversible_distance", &Observation::reversible_distance);
+      .def_readonly("reversible_distance", &Observation::reversible_distance)
+      .def_readonly("reverse_jackknifed", &Observation::reverse_jackknifed,
+                    "The last step's reverse was cut short: the passive trailers would "
+                    "jack-knife (robot.kinematics trailer).");
 
   py::class_<Problem>(m, "Problem", "The task and the robot, given to a planner's reset().")
       .def_property_readonly("start", [](const Problem& p) { return PointTuple(p.start); })
@@ -183,6 +186,8 @@ void BindTypes(py::module_& m) {
                              [](const Problem& p) { return p.chain.hitch_spacing; })
       .def_property_readonly("max_joint_angle",
                              [](const Problem& p) { return p.chain.max_joint_angle; })
+      .def_property_readonly("kinematics",
+                             [](const Problem& p) { return KinematicsName(p.chain.kinematics); })
       .def_property_readonly("virtual_radius",
                              [](const Problem& p) { return VirtualRadius(p.chain.rake); })
       .def_property_readonly("fov", [](const Problem& p) { return p.sensor.fov; })

@@ -237,3 +237,29 @@ def test_a_python_planner_that_raises_ends_its_run_with_outcome_error():
     assert result.outcome == "error"
     assert "deliberate failure at step 4" in result.reason
     assert centibug.PlannerStatus.error != centibug.PlannerStatus.stuck
+
+
+def test_a_trailer_train_cuts_the_corner_a_follow_the_leader_chain_keeps():
+    """The same turn and drive through the bindings under both kinematics: the trailer's tail
+    leaves the head's path (by several cm after a 90 degree turn), the leader's does not."""
+    text = ("task: {start: {x: 0, y: 0, heading_deg: 90}, goal: [3, 3]}\n"
+            "robot:\n  kinematics: %s\n")
+    worst = {}
+    for kinematics in ("follow_the_leader", "trailer"):
+        env = centibug.Env(centibug.parse_scenario(text % kinematics, kinematics + ".yaml", "."))
+        observation, _ = env.reset()
+        while observation["rakes"][0, 2] > 1e-9:
+            observation, *_ = env.step(centibug.Decision.turn(-np.pi / 2))
+        cut = 0.0
+        for _ in range(60):
+            observation, _, terminated, truncated, _ = env.step(centibug.Decision.forward(1.0))
+            assert not terminated and not truncated
+            assert not observation["reverse_jackknifed"]
+            for x, y, _ in observation["rakes"][1:]:
+                # Distance to the head's path: up the y axis to the origin, then along +x.
+                to_in = abs(x) if y <= 0 else math.hypot(x, y)
+                to_out = abs(y) if x >= 0 else math.hypot(x, y)
+                cut = max(cut, min(to_in, to_out))
+        worst[kinematics] = cut
+    assert worst["follow_the_leader"] < 1e-6
+    assert 0.05 < worst["trailer"] < 0.1

@@ -71,6 +71,14 @@ class BodyGuard final : public Planner {
   Decision Step(const Observation& observation) override {
     Decision decision = inner_->Step(observation);
     if (decision.status != PlannerStatus::kRunning) return decision;
+    // Passive trailers: a reverse the train could not make, asked for again, would be asked
+    // for ever (a planner that knows nothing of trailers backs along its path to a place).
+    if (observation.reverse_jackknifed && decision.command.type == CommandType::kReverse) {
+      decision.reason = "backing further would jack-knife the passive trailers (body guard)";
+      decision.status = PlannerStatus::kStuck;
+      decision.command = MotionCommand{};
+      return decision;
+    }
     const std::optional<int> rake = StepMeetsOwnBody(observation, problem_, decision.command);
     if (!rake) return decision;
     decision.reason = std::string(decision.command.type == CommandType::kForward ? "driving on"

@@ -30,7 +30,9 @@ std::optional<int> StepMeetsOwnBody(const Observation& observation, const Proble
 /// against every rake from the second follower on, at the poses the planner observes. A step
 /// that would touch one ends the run `stuck`, saying which rake, instead of letting the
 /// simulator find the self-collision. Sensor-based: it uses only the observed poses and the
-/// robot's dimensions. Reversing retraces configurations the chain has had, and is let be.
+/// robot's dimensions. Reversing retraces configurations the chain has had, and is let be,
+/// except that a reverse asked for again right after the trailers jack-knifed
+/// (Observation::reverse_jackknifed) ends the run `stuck` too.
 std::unique_ptr<Planner> GuardBody(std::unique_ptr<Planner> planner);
 
 }  // namespace centibug::planner_common

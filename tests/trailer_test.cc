@@ -213,3 +213,52 @@ TEST(TrailerChain, PosesConstructorNeedsTheTrailerModelAndOnePosePerRake) {
 
 }  // namespace
 }  // namespace centibug
+
+namespace centibug {
+namespace {
+
+TEST(TrailerChain, BackingAlongItsOwnPathRetracesAShortWayAndJackKnifesALongOne) {
+  // The tractrix is reversible: backed along exactly the path its head drove, a train passes
+  // back through the poses it had, but unstably: the sub-steps' 1e-5 m error grows as e^(d/h)
+  // per link while backing, so a short way is retraced and a long one jack-knifes, as a real
+  // train does from its own small deviations.
+  const auto drive = [](Chain& chain, Rng& rng, int moves) {
+    for (int k = 0; k < moves; ++k) {
+      if (rng.Uniform(0.0, 1.0) < 0.3) {
+        const int sign = rng.Uniform(0.0, 1.0) < 0.5 ? -1 : 1;
+        chain.Turn(sign * std::min(chain.AllowedTurn(sign), 0.05));
+      } else {
+        chain.Forward(0.01);
+      }
+    }
+  };
+  const auto back_to = [](Chain& chain, double odometer) {
+    int jackknifes = 0;
+    for (int k = 0; k < 5000 && chain.ReversibleDistance() > odometer + 1e-9; ++k) {
+      const ReverseMotion motion =
+          chain.Reverse(std::min(0.01, chain.ReversibleDistance() - odometer), 0.05);
+      if (motion.jackknife) ++jackknifes;
+      if (motion.moved == 0.0 && motion.turned == 0.0) break;
+    }
+    return jackknifes;
+  };
+  Rng rng(5);
+  Chain chain(TrailerDef(), Pose2{{0.0, 0.0}, 0.0});
+  drive(chain, rng, 60);
+  const double odometer = chain.ReversibleDistance();
+  const std::vector<Pose2> start = chain.RakePoses();
+  drive(chain, rng, 30);  // about 0.2 m with turns
+  EXPECT_EQ(back_to(chain, odometer), 0);
+  double worst = 0.0;
+  const std::vector<Pose2> back = chain.RakePoses();
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    worst = std::max(worst, Distance(back[i].position, start[i].position));
+  }
+  RecordProperty("short_retrace_error_m", std::to_string(worst));
+  EXPECT_LT(worst, 1e-3);
+  drive(chain, rng, 300);  // about 2 m
+  EXPECT_GT(back_to(chain, odometer), 0);
+}
+
+}  // namespace
+}  // namespace centibug

@@ -287,6 +287,7 @@ TEST(ResultJsonTest, HasEveryKeyWithItsValue) {
   EXPECT_DOUBLE_EQ(j["robot"]["virtual_radius_m"].get<double>(),
                    VirtualRadius(scenario.robot.rake));
   EXPECT_DOUBLE_EQ(j["robot"]["chain_length_m"].get<double>(), ChainLength(scenario.robot));
+  EXPECT_EQ(j["robot"]["kinematics"].get<std::string>(), "follow_the_leader");
   EXPECT_DOUBLE_EQ(j["robot"]["speed"].get<double>(), scenario.robot.speed);
   EXPECT_DOUBLE_EQ(j["robot"]["turn_rate"].get<double>(), scenario.robot.turn_rate);
 }

@@ -57,6 +57,7 @@ std::string ResultJson(const ScenarioDef& scenario, const Metrics& metrics) {
       {"chain_length_m", Number(ChainLength(scenario.robot))},
       {"speed", Number(scenario.robot.speed)},
       {"turn_rate", Number(scenario.robot.turn_rate)},
+      {"kinematics", KinematicsName(scenario.robot.kinematics)},
   };
   result["task"] = {
       {"start",

@@ -121,6 +121,62 @@ TEST(HullTest, OneAndTwoPoints) {
   EXPECT_EQ(two.vertices[0], (Vec2{1, 2}));
 }
 
+// The general turning test as IsConvex had it before its shortcut for triangles and
+// quadrilaterals (src/core/polygon.cc): the reference the shortcut must agree with.
+bool ConvexByTurning(const Polygon& polygon) {
+  const std::size_t n = polygon.vertices.size();
+  if (n < 3) return false;
+  int turn_sign = 0;
+  double total_turn = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e1 = polygon.vertices[(i + 1) % n] - polygon.vertices[i];
+    const Vec2 e2 = polygon.vertices[(i + 2) % n] - polygon.vertices[(i + 1) % n];
+    const double cross = Cross(e1, e2);
+    total_turn += std::atan2(cross, Dot(e1, e2));
+    if (std::abs(cross) <= kGeomEps * Norm(e1) * Norm(e2)) continue;
+    const int sign = cross > 0.0 ? 1 : -1;
+    if (turn_sign != 0 && sign != turn_sign) return false;
+    turn_sign = sign;
+  }
+  return turn_sign != 0 && std::abs(std::abs(total_turn) - 2.0 * kPi) < 1e-6;
+}
+
+TEST(ShapePredicateTest, ConvexityShortcutAgreesWithTheTurningTest) {
+  Rng rng(2026);
+  int convex = 0;
+  int tried = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    // Triangles and quadrilaterals of every kind: random, rectangles (either order),
+    // darts, bowties, nearly collinear corners, repeated and tiny or huge ones.
+    const int n = 3 + trial % 2;
+    const double scale = trial % 97 == 0 ? 1e-35 : trial % 89 == 0 ? 1e35 : 1.0;
+    Polygon polygon;
+    const int kind = (trial / 2) % 5;
+    for (int k = 0; k < n; ++k) {
+      Vec2 v{rng.Uniform(-1.0, 1.0), rng.Uniform(-1.0, 1.0)};
+      if (kind == 1) v = UnitFromAngle(((trial / 10) % 2 == 0 ? -1.0 : 1.0) * k * 2.0 * kPi / n);
+      if (kind == 2 && k == n - 1) {  // nearly on the line of the first two vertices
+        const Vec2 a = polygon.vertices[0];
+        const Vec2 b = polygon.vertices[1];
+        v = a + rng.Uniform(-0.5, 1.5) * (b - a) +
+            rng.Uniform(-3.0, 3.0) * kGeomEps * Perp(b - a);
+      }
+      if (kind == 3 && k == n - 1) v = polygon.vertices[0];  // repeated vertex
+      polygon.vertices.push_back(scale * v);
+    }
+    if (kind == 4) polygon = MakeRectangle(Pose2{{rng.Uniform(-5.0, 5.0), 0.0},
+                                                 rng.Uniform(-kPi, kPi)},
+                                           rng.Uniform(1e-9, 2.0), rng.Uniform(1e-9, 2.0));
+    const bool expected = ConvexByTurning(polygon);
+    ASSERT_EQ(IsConvex(polygon), expected) << "trial " << trial;
+    convex += expected ? 1 : 0;
+    ++tried;
+  }
+  // Both answers are exercised.
+  EXPECT_GT(convex, tried / 10);
+  EXPECT_LT(convex, tried - tried / 10);
+}
+
 TEST(ShapePredicateTest, ConvexityAndSimplicity) {
   EXPECT_TRUE(IsConvex(Box(0, 0, 1, 1)));
   EXPECT_FALSE(IsConvex(UShape()));

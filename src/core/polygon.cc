@@ -1,6 +1,7 @@
 // Polygon construction, transforms, and shape predicates (area, convexity, simplicity).
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <variant>
 
 #include "centibug/geometry.h"
@@ -43,7 +44,11 @@ double SignedArea(const Polygon& polygon) {
   return 0.5 * twice_area;
 }
 
-bool IsConvex(const Polygon& polygon) {
+namespace {
+
+// The general convexity test: every turn that is not collinear (within a relative
+// tolerance) turns the same way, and the turns add up to one full turn.
+bool IsConvexByTurning(const Polygon& polygon) {
   const std::size_t n = polygon.vertices.size();
   if (n < 3) return false;
   int turn_sign = 0;
@@ -61,6 +66,47 @@ bool IsConvex(const Polygon& polygon) {
   }
   // Same-sign turns are not enough: a pentagram turns one way but winds twice.
   return turn_sign != 0 && std::abs(std::abs(total_turn) - 2.0 * kPi) < 1e-6;
+}
+
+// IsConvexByTurning's answer for a triangle or quadrilateral whose every turn is clearly
+// away from collinear, without its atan2 and two hypot per vertex (a scan with the own
+// body tests 5 rakes, issue 10); nullopt when it cannot tell that cheaply.
+// Why the answers agree: each |cross| is more than twice the general test's tolerance
+// (squared norms within [1e-60, 1e60], so nothing under- or overflows), so that test skips no
+// turn and sees the same signs (the same expressions, so the same bits), and returns false
+// at the first sign change, as here. With one sign throughout, each turn between the edge
+// vectors lies strictly inside (0, pi) one way; the turns of a closed cycle of vectors add
+// up to a multiple of 2 pi, which for 3 or 4 turns below pi each can only be 2 pi, and the
+// summed atan2 values are within ~1e-14 of it, far inside the general test's 1e-6.
+std::optional<bool> QuickConvexity(const Polygon& polygon) {
+  const std::size_t n = polygon.vertices.size();
+  if (n != 3 && n != 4) return std::nullopt;
+  constexpr double kSmallest = 1e-60;  // [m^2] squared edge lengths the shortcut takes
+  constexpr double kLargest = 1e60;
+  constexpr double kClearTurn2 = 4.0 * kGeomEps * kGeomEps;  // (2 kGeomEps)^2
+  int turn_sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e1 = polygon.vertices[(i + 1) % n] - polygon.vertices[i];
+    const Vec2 e2 = polygon.vertices[(i + 2) % n] - polygon.vertices[(i + 1) % n];
+    const double n1 = NormSquared(e1);
+    const double n2 = NormSquared(e2);
+    if (!(n1 >= kSmallest && n1 <= kLargest && n2 >= kSmallest && n2 <= kLargest)) {
+      return std::nullopt;
+    }
+    const double cross = Cross(e1, e2);
+    if (!(cross * cross > kClearTurn2 * n1 * n2)) return std::nullopt;
+    const int sign = cross > 0.0 ? 1 : -1;
+    if (turn_sign != 0 && sign != turn_sign) return false;
+    turn_sign = sign;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool IsConvex(const Polygon& polygon) {
+  if (const std::optional<bool> quick = QuickConvexity(polygon)) return *quick;
+  return IsConvexByTurning(polygon);
 }
 
 bool IsSimple(const Polygon& polygon) {

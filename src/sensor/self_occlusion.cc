@@ -94,6 +94,7 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
     double near;
     std::size_t index;
     Circle bound;
+    double dist;  // [m] from the origin to the bound's centre
   };
   thread_local std::vector<Target> targets;
   targets.clear();
@@ -102,7 +103,7 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
     const Circle bound = BoundingCircle(body[k]);
     const double dist = std::sqrt(NormSquared(bound.center - fan.origin));
     if (dist - bound.radius > fan.max_range) continue;
-    targets.push_back(Target{std::max(dist - bound.radius, 0.0), k, bound});
+    targets.push_back(Target{std::max(dist - bound.radius, 0.0), k, bound, dist});
   }
   std::sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) {
     return a.near != b.near ? a.near < b.near : a.index < b.index;
@@ -110,12 +111,20 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
   const int last = static_cast<int>(n) - 1;
   for (const Target& target : targets) {
     const Polygon& polygon = body[target.index];
-    const bool convex = polygon.vertices.size() <= kMaxBodyVertices && IsConvex(polygon);
-    const HalfPlanes planes = convex ? PlanesOf(polygon, fan.origin) : HalfPlanes{};
+    // The rake's half-planes are made when the first beam gets this far: a rake hidden
+    // behind a nearer one (the followers behind rake 1 of a straight chain) needs none.
+    bool prepared = false;
+    bool convex = false;
+    HalfPlanes planes;
     const auto cast = [&](int first, int final_beam) {
       for (int b = first; b <= final_beam; ++b) {
         const std::size_t i = static_cast<std::size_t>(b);
         if (!(target.near < ranges[i])) continue;  // something nearer already
+        if (!prepared) {
+          convex = polygon.vertices.size() <= kMaxBodyVertices && IsConvex(polygon);
+          if (convex) planes = PlanesOf(polygon, fan.origin);
+          prepared = true;
+        }
         const std::optional<double> hit =
             convex ? EntryDistance(planes, UnitDirection(fan.directions[i]), fan.max_range)
                    : RayCastPolygon(Ray{fan.origin, fan.directions[i], fan.max_range}, polygon);
@@ -125,15 +134,13 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
         }
       }
     };
-    const Vec2 v = target.bound.center - fan.origin;
-    const double dist = std::sqrt(NormSquared(v));
-    if (dist <= target.bound.radius || !(fan.angle_increment > 0.0)) {
+    if (target.dist <= target.bound.radius || !(fan.angle_increment > 0.0)) {
       cast(0, last);
       continue;
     }
-    const double half = std::asin(target.bound.radius / dist);
-    const double rel = AngleOf(v) - fan.heading - fan.angle_min;
-    internal::ForBeamsCovering(rel, half, fan.angle_increment, last, cast);
+    internal::ForBeamsReachingDisc(target.bound.center - fan.origin, target.dist,
+                                   target.bound.radius, fan.heading, fan.angle_min,
+                                   fan.angle_increment, last, cast);
   }
 }
 

@@ -315,12 +315,10 @@ void World::AtTime::RayCastFan(const RayFan& fan, std::span<double> ranges) cons
       targets.push_back(Target{0.0, c, 0, last});
       continue;
     }
-    const double half = std::asin(radius / dist);
-    const double rel = std::atan2(v.y, v.x) - fan.heading - fan.angle_min;
-    internal::ForBeamsCovering(rel, half, fan.angle_increment, last,
-                               [&](int first, int final_beam) {
-                                 targets.push_back(Target{dist - radius, c, first, final_beam});
-                               });
+    internal::ForBeamsReachingDisc(v, dist, radius, fan.heading, fan.angle_min,
+                                   fan.angle_increment, last, [&](int first, int final_beam) {
+                                     targets.push_back(Target{dist - radius, c, first, final_beam});
+                                   });
   }
   // Nearest first, so that farther shapes mostly fail the entry bound against the best hit.
   std::sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) {

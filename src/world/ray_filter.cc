@@ -88,16 +88,17 @@ RayFilters::Bound RayFilters::EntryBound(std::size_t i, Vec2 o, Vec2 d, double l
 
 namespace {
 
-// Core's WithinRange (src/core/ray_cast.cc).
-std::optional<double> WithinRange(double t, double max_range) {
-  if (!(t >= -kGeomEps) || !(t <= max_range + kGeomEps)) return std::nullopt;
-  return std::clamp(t, 0.0, std::max(max_range, 0.0));
+// Core's WithinRange (src/core/ray_cast.cc), its answer in *t: false for none.
+bool WithinRange(double* t, double max_range) {
+  if (!(*t >= -kGeomEps) || !(*t <= max_range + kGeomEps)) return false;
+  *t = std::clamp(*t, 0.0, std::max(max_range, 0.0));
+  return true;
 }
 
 }  // namespace
 
-std::optional<double> RayFilters::ConvexRayCast(std::size_t i, const Polygon& polygon,
-                                                const Ray& ray, Vec2 d) const {
+bool RayFilters::ConvexRayCast(std::size_t i, const Polygon& polygon, const Ray& ray, Vec2 d,
+                               double* t_hit) const {
   const Entry& entry = entries_[i];
   const Vec2 o = ray.origin;
   const std::size_t n = polygon.vertices.size();
@@ -116,12 +117,14 @@ std::optional<double> RayFilters::ConvexRayCast(std::size_t i, const Polygon& po
     offs[n] = offs[0];
     ts[n] = ts[0];
   }
-  std::optional<double> best_edge;
+  // Plain doubles with flags, not std::optional, in this loop: the same values, but the
+  // optionals went through the stack and stalled on store forwarding (a third of a scan).
+  bool found = false;
+  double best_edge = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2 a = polygon.vertices[k];
     const Vec2 b = polygon.vertices[k + 1 < n ? k + 1 : 0];
     // RayCastSegment from here on; the origin is > kGeomEps from every edge and d != 0.
-    std::optional<double> hit;
     const Vec2 e = b - a;
     const double off_a = keep ? offs[k] : Cross(d, a - o);
     const double off_b = keep ? offs[k + 1] : Cross(d, b - o);
@@ -134,11 +137,13 @@ std::optional<double> RayFilters::ConvexRayCast(std::size_t i, const Polygon& po
     }
     const double ta = keep ? ts[k] : Dot(a - o, d);
     const double tb = keep ? ts[k + 1] : Dot(b - o, d);
+    double hit = 0.0;
     if (std::abs(off_a) <= kGeomEps && std::abs(off_b) <= kGeomEps) {
       if (std::max(ta, tb) < -kGeomEps) continue;
-      hit = WithinRange(std::max(std::min(ta, tb), 0.0), ray.max_range);
+      hit = std::max(std::min(ta, tb), 0.0);
     } else {
-      std::optional<double> best;
+      bool has_best = false;
+      double best = 0.0;
       const double denom = Cross(d, e);
       if (denom != 0.0) {
         const Vec2 ao = a - o;
@@ -147,17 +152,30 @@ std::optional<double> RayFilters::ConvexRayCast(std::size_t i, const Polygon& po
         const double u_tol = planes_[entry.first + k].u_tolerance;
         if (u >= -u_tol && u <= 1.0 + u_tol) {
           const double t = Cross(ao, e) / denom;
-          if (t >= -kGeomEps) best = t;
+          if (t >= -kGeomEps) {
+            best = t;
+            has_best = true;
+          }
         }
       }
-      if (std::abs(off_a) <= kGeomEps && ta >= 0.0 && (!best || ta < *best)) best = ta;
-      if (std::abs(off_b) <= kGeomEps && tb >= 0.0 && (!best || tb < *best)) best = tb;
-      if (!best) continue;
-      hit = WithinRange(*best, ray.max_range);
+      if (std::abs(off_a) <= kGeomEps && ta >= 0.0 && (!has_best || ta < best)) {
+        best = ta;
+        has_best = true;
+      }
+      if (std::abs(off_b) <= kGeomEps && tb >= 0.0 && (!has_best || tb < best)) {
+        best = tb;
+        has_best = true;
+      }
+      if (!has_best) continue;
+      hit = best;
     }
-    if (hit && (!best_edge || *hit < *best_edge)) best_edge = hit;
+    if (WithinRange(&hit, ray.max_range) && (!found || hit < best_edge)) {
+      best_edge = hit;
+      found = true;
+    }
   }
-  return best_edge;
+  if (found) *t_hit = best_edge;
+  return found;
 }
 
 }  // namespace centibug::internal

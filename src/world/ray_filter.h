@@ -29,8 +29,10 @@ class RayFilters {
   /// origin_clear; `d` must be UnitDirection(ray.direction). The same operations as core's
   /// RayCastSegment per edge (bit-identical results, checked by spatial_index_test), minus
   /// the tests an origin away from the polygon makes moot, and with the edge lengths kept.
-  std::optional<double> ConvexRayCast(std::size_t i, const Polygon& polygon, const Ray& ray,
-                                      Vec2 d) const;
+  /// True with the distance in *t where RayCastPolygon has one (a bool and an out value, not
+  /// std::optional: returning the optional stalled on store forwarding, ~1/6 of a scan).
+  bool ConvexRayCast(std::size_t i, const Polygon& polygon, const Ray& ray, Vec2 d,
+                     double* t) const;
 
  private:
   enum class Kind : std::uint8_t { kBoxOnly, kConvex, kCircle };

@@ -215,8 +215,11 @@ std::optional<double> World::RayCastFixed(Ray* limited) const {
       if (!RayHitsBox(*limited, static_bounds_[k])) continue;
       if (clear) {
         if (!exact_direction) exact_direction = UnitDirection(limited->direction);
-        consider(cache.filters.ConvexRayCast(k, std::get<Polygon>(static_shapes_[k]), *limited,
-                                             *exact_direction));
+        double t = 0.0;
+        if (cache.filters.ConvexRayCast(k, std::get<Polygon>(static_shapes_[k]), *limited,
+                                        *exact_direction, &t)) {
+          consider(t);
+        }
       } else {
         consider(RayCastShape(*limited, static_shapes_[k]));
       }
@@ -338,11 +341,16 @@ void World::AtTime::RayCastFan(const RayFan& fan, std::span<double> ranges) cons
       if (!(bound.t <= reach)) continue;
       // Limited to the best hit so far, as RayCastFixed does (the minimum is the same).
       const Ray ray{o, d, has_best ? best : fan.max_range};
-      const std::optional<double> hit =
-          bound.origin_clear
-              ? cache.filters.ConvexRayCast(k, std::get<Polygon>(shape), ray, UnitDirection(d))
-              : RayCastShape(ray, shape);
-      if (hit && *hit < best) best = *hit;
+      if (bound.origin_clear) {
+        double t = 0.0;
+        if (cache.filters.ConvexRayCast(k, std::get<Polygon>(shape), ray, UnitDirection(d), &t) &&
+            t < best) {
+          best = t;
+        }
+      } else {
+        const std::optional<double> hit = RayCastShape(ray, shape);
+        if (hit && *hit < best) best = *hit;
+      }
     }
   }
   if (world.grids_.empty() && moving_shapes_.empty()) return;

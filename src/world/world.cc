@@ -87,6 +87,29 @@ constexpr double kRaySlack = 1e-6;
 // beams that can reach them (far above kGeomEps and rounding).
 constexpr double kFanMargin = 1e-6;
 
+// A circle holding `shape` (whose box is `box`), grown by kFanMargin: the smaller of the
+// box's circumcircle and the circle about the mean of the vertices through the farthest one
+// (a rotated rectangle's box circle is up to 41% wider, and each beam it adds costs an entry
+// bound). Either holds the shape, so a beam that misses it misses the shape by more than
+// the exact casts' grazing tolerance.
+Circle FanCircle(const Shape& shape, const Aabb& box) {
+  if (const auto* circle = std::get_if<Circle>(&shape)) {
+    return Circle{circle->center, circle->radius + kFanMargin};
+  }
+  Circle best{0.5 * (box.min + box.max), 0.5 * std::sqrt(NormSquared(box.max - box.min))};
+  const std::vector<Vec2>& vertices = std::get<Polygon>(shape).vertices;
+  if (!vertices.empty()) {
+    Vec2 centre{};
+    for (const Vec2& v : vertices) centre = centre + v;
+    centre = centre / static_cast<double>(vertices.size());
+    double radius2 = 0.0;
+    for (const Vec2& v : vertices) radius2 = std::max(radius2, NormSquared(v - centre));
+    const double radius = std::sqrt(radius2);
+    if (radius < best.radius) best = Circle{centre, radius};
+  }
+  return Circle{best.center, best.radius + kFanMargin};
+}
+
 }  // namespace
 
 // Built lazily so that adding N shapes costs one build, and guarded so that concurrent
@@ -96,6 +119,8 @@ struct World::IndexCache {
   std::atomic<bool> valid{false};
   internal::StaticIndex index;
   internal::RayFilters filters;
+  // Per static shape, a circle holding it grown by kFanMargin: the beams a fan casts at it.
+  std::vector<Circle> fan_circles;
 };
 
 World::World() : index_(std::make_unique<IndexCache>()) {}
@@ -111,6 +136,10 @@ const World::IndexCache& World::Index() const {
     if (!index_->valid.load(std::memory_order_relaxed)) {
       index_->index.Build(static_bounds_);
       index_->filters.Build(static_shapes_);
+      index_->fan_circles.clear();
+      for (std::size_t i = 0; i < static_shapes_.size(); ++i) {
+        index_->fan_circles.push_back(FanCircle(static_shapes_[i], static_bounds_[i]));
+      }
       index_->valid.store(true, std::memory_order_release);
     }
   }
@@ -303,25 +332,27 @@ void World::AtTime::RayCastFan(const RayFan& fan, std::span<double> ranges) cons
     int shape;
     int first_beam;
     int last_beam;
+    Vec2 centre;    // of the shape's fan circle, from the origin
+    double radius;  // of that circle
   };
   thread_local std::vector<Target> targets;
   targets.clear();
   const int last = static_cast<int>(n) - 1;
   for (const int c : candidates) {
-    const Aabb& box = world.static_bounds_[static_cast<std::size_t>(c)];
-    const Vec2 v = 0.5 * (box.min + box.max) - o;
-    // Grown far beyond kGeomEps (the exact casts' grazing tolerance) and rounding.
-    const double radius = 0.5 * std::sqrt(NormSquared(box.max - box.min)) + kFanMargin;
+    const Circle& circle = cache.fan_circles[static_cast<std::size_t>(c)];
+    const Vec2 v = circle.center - o;
+    const double radius = circle.radius;
     const double dist = std::sqrt(NormSquared(v));
     if (dist - radius > fan.max_range + kRaySlack) continue;
     if (dist <= radius) {
-      targets.push_back(Target{0.0, c, 0, last});
+      targets.push_back(Target{0.0, c, 0, last, v, radius});
       continue;
     }
-    internal::ForBeamsReachingDisc(v, dist, radius, fan.heading, fan.angle_min,
-                                   fan.angle_increment, last, [&](int first, int final_beam) {
-                                     targets.push_back(Target{dist - radius, c, first, final_beam});
-                                   });
+    internal::ForBeamsReachingDisc(
+        v, dist, radius, fan.heading, fan.angle_min, fan.angle_increment, last,
+        [&](int first, int final_beam) {
+          targets.push_back(Target{dist - radius, c, first, final_beam, v, radius});
+        });
   }
   // Nearest first, so that farther shapes mostly fail the entry bound against the best hit.
   std::sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) {
@@ -336,6 +367,9 @@ void World::AtTime::RayCastFan(const RayFan& fan, std::span<double> ranges) cons
       const bool has_best = best != kInf;
       if (has_best && target.near > best + kRaySlack) continue;
       const Vec2 d = fan.directions[i];
+      // The beam's line passes the fan circle by more than its radius (d is unit to 1e-14):
+      // it misses the shape, and the entry bound's divisions are not needed to say so.
+      if (std::abs(Cross(d, target.centre)) > target.radius) continue;
       const double reach = (has_best ? best : fan.max_range) + kRaySlack;
       const internal::RayFilters::Bound bound = cache.filters.EntryBound(k, o, d, reach);
       if (!(bound.t <= reach)) continue;

@@ -208,6 +208,17 @@ RectCase& RectCaseFor(int count) {
   return *c;
 }
 
+// The worlds of K = state.range(0) for a timed case; nullptr, with the case marked as failed,
+// when the two engines disagree on them (then neither engine's time means anything).
+const RectCase* AgreedCase(benchmark::State& state) {
+  const RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
+  if (!c.disagreement.empty()) {
+    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
+    return nullptr;
+  }
+  return &c;
+}
+
 void SetCaseCounters(benchmark::State& state, const RectCase& c, bool self = false) {
   state.counters["rects"] = static_cast<double>(c.field.rects.size());
   state.counters["hit_fraction"] = c.hit_fraction;
@@ -216,11 +227,9 @@ void SetCaseCounters(benchmark::State& state, const RectCase& c, bool self = fal
 }
 
 void BM_ScanRects_Centibug(benchmark::State& state) {
-  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
-  if (!c.disagreement.empty()) {
-    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
-    return;
-  }
+  const RectCase* agreed = AgreedCase(state);
+  if (agreed == nullptr) return;
+  const RectCase& c = *agreed;
   const RangeSensorDef def = Sensor();
   std::size_t k = 0;
   for (auto _ : state) {
@@ -231,11 +240,9 @@ void BM_ScanRects_Centibug(benchmark::State& state) {
 }
 
 void BM_ScanRects_Box2d(benchmark::State& state) {
-  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
-  if (!c.disagreement.empty()) {
-    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
-    return;
-  }
+  const RectCase* agreed = AgreedCase(state);
+  if (agreed == nullptr) return;
+  const RectCase& c = *agreed;
   const RangeSensorDef def = Sensor();
   std::vector<double> ranges;
   std::size_t k = 0;
@@ -248,11 +255,9 @@ void BM_ScanRects_Box2d(benchmark::State& state) {
 
 // With self-occlusion: the default sensor (self_filter on) and the robot's own followers.
 void BM_ScanRects_CentibugSelf(benchmark::State& state) {
-  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
-  if (!c.disagreement.empty()) {
-    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
-    return;
-  }
+  const RectCase* agreed = AgreedCase(state);
+  if (agreed == nullptr) return;
+  const RectCase& c = *agreed;
   const RangeSensorDef def = Sensor();
   std::size_t k = 0;
   for (auto _ : state) {
@@ -264,11 +269,9 @@ void BM_ScanRects_CentibugSelf(benchmark::State& state) {
 }
 
 void BM_ScanRects_Box2dSelf(benchmark::State& state) {
-  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
-  if (!c.disagreement.empty()) {
-    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
-    return;
-  }
+  const RectCase* agreed = AgreedCase(state);
+  if (agreed == nullptr) return;
+  const RectCase& c = *agreed;
   const RangeSensorDef def = Sensor();
   std::vector<double> ranges;
   std::size_t k = 0;

@@ -22,8 +22,12 @@ void ForBeamsCovering(double rel, double half, double angle_increment, int last_
   const double period = 2.0 * kPi / angle_increment;  // beams per full turn
   const double lo = (rel - half) / angle_increment;
   const double hi = (rel + half) / angle_increment;
+  const double beyond = static_cast<double>(last_beam) + 1.0;
   for (int turn = -2; turn <= 2; ++turn) {
     const double shift = turn * period;
+    // A turn whose window ends before beam -1 or starts after beam last + 1 visits nothing
+    // (its first would exceed its final below); skipping it saves the ceil and floor.
+    if (hi + shift < -1.0 || lo + shift > beyond) continue;
     const double first = std::max(std::ceil(lo + shift) - 1.0, 0.0);
     const double final_beam =
         std::min(std::floor(hi + shift) + 1.0, static_cast<double>(last_beam));

@@ -96,17 +96,18 @@ Scan Sense(const World& world, double t, const Pose2& sensor_pose, const RangeSe
   // The own followers are solid too: a beam stops at whichever it meets first.
   thread_local std::vector<std::uint8_t> on_body;
   const bool body = !own_body.empty();
+  sensor_internal::BodyBeams body_beams;
   if (body) {
     on_body.assign(scan.ranges.size(), 0);
-    sensor_internal::CastOwnBody(fan, own_body, scan.ranges, on_body);
+    body_beams = sensor_internal::CastOwnBody(fan, own_body, scan.ranges, on_body);
     if (def.self_filter) scan.own_body.assign(scan.ranges.size(), 0);
   }
   const std::vector<std::uint8_t>& hit_body = on_body;
   // Noise-free and fault-free, the cast ranges (within [0, range_max]) are the scan, and the
-  // footprint filter only marks the body's beams.
+  // footprint filter only marks the body's beams (all within body_beams).
   if (!noisy && !faults && !(def.range_min > 0.0)) {
     if (body && def.self_filter) {
-      for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      for (std::size_t i = body_beams.first; i < body_beams.end; ++i) {
         if (hit_body[i] && scan.ranges[i] != kNoReturn) {
           scan.ranges[i] = kUnknown;
           scan.own_body[i] = 1;

@@ -81,13 +81,14 @@ Circle BoundingCircle(const Polygon& polygon) {
 
 }  // namespace
 
-void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> ranges,
-                 std::span<std::uint8_t> on_body) {
+BodyBeams CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> ranges,
+                      std::span<std::uint8_t> on_body) {
   const std::size_t n = fan.directions.size();
   if (ranges.size() != n || on_body.size() != n) {
     throw std::invalid_argument("CastOwnBody: ranges or on_body size != beams");
   }
-  if (n == 0) return;
+  BodyBeams marked{n, 0};  // empty until a beam stops on the body
+  if (n == 0) return BodyBeams{};
   // Nearest rake first: in a straight chain the followers behind rake 1 are hidden by it,
   // and a beam whose range is already nearer than a rake's bounding circle skips that rake.
   struct Target {
@@ -131,6 +132,8 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
         if (hit && *hit < ranges[i]) {
           ranges[i] = *hit;
           on_body[i] = 1;
+          marked.first = std::min(marked.first, i);
+          marked.end = std::max(marked.end, i + 1);
         }
       }
     };
@@ -142,6 +145,7 @@ void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<dou
                                    target.bound.radius, fan.heading, fan.angle_min,
                                    fan.angle_increment, last, cast);
   }
+  return marked.first < marked.end ? marked : BodyBeams{};
 }
 
 }  // namespace centibug::sensor_internal

@@ -7,6 +7,7 @@
 // clipping", Computers & Graphics 3(1), 23-28, 1978.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -20,7 +21,13 @@ namespace centibug::sensor_internal {
 /// fan.max_range, ranges[i] becomes that distance [m] (0 when the origin lies inside) and
 /// on_body[i] = 1; other entries stay as they are. Each polygon is cast only against the
 /// beams whose angles reach its bounding circle and whose range is not already nearer.
-void CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> ranges,
-                 std::span<std::uint8_t> on_body);
+/// Returns the beams it set on_body for as [first, end) (first == end when none), so that
+/// the footprint filter looks at those alone.
+struct BodyBeams {
+  std::size_t first = 0;
+  std::size_t end = 0;
+};
+BodyBeams CastOwnBody(const RayFan& fan, std::span<const Polygon> body, std::span<double> ranges,
+                      std::span<std::uint8_t> on_body);
 
 }  // namespace centibug::sensor_internal

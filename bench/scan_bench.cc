@@ -223,7 +223,9 @@ void SetCaseCounters(benchmark::State& state, const RectCase& c, bool self = fal
   state.counters["rects"] = static_cast<double>(c.field.rects.size());
   state.counters["hit_fraction"] = c.hit_fraction;
   state.counters["max_diff_m"] = c.max_difference;
-  if (self) state.counters["body_fraction"] = c.body_fraction;
+  // Every case reports the same counters (0 without the body): the CSV reporter aborts
+  // when a run lacks a counter that an earlier run, in the interleaved order, had.
+  state.counters["body_fraction"] = self ? c.body_fraction : 0.0;
 }
 
 void BM_ScanRects_Centibug(benchmark::State& state) {

@@ -118,7 +118,7 @@ bool RayFilters::ConvexRayCast(std::size_t i, const Polygon& polygon, const Ray&
     ts[n] = ts[0];
   }
   // Plain doubles with flags, not std::optional, in this loop: the same values, but the
-  // optionals went through the stack and stalled on store forwarding (a third of a scan).
+  // optionals went through the stack and stalled on store forwarding.
   bool found = false;
   double best_edge = 0.0;
   for (std::size_t k = 0; k < n; ++k) {

@@ -30,7 +30,7 @@ class RayFilters {
   /// RayCastSegment per edge (bit-identical results, checked by spatial_index_test), minus
   /// the tests an origin away from the polygon makes moot, and with the edge lengths kept.
   /// True with the distance in *t where RayCastPolygon has one (a bool and an out value, not
-  /// std::optional: returning the optional stalled on store forwarding, ~1/6 of a scan).
+  /// std::optional: returning the optional stalled on store forwarding, ~1/5 of this call).
   bool ConvexRayCast(std::size_t i, const Polygon& polygon, const Ray& ray, Vec2 d,
                      double* t) const;
 

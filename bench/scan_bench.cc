@@ -208,19 +208,30 @@ RectCase& RectCaseFor(int count) {
   return *c;
 }
 
+// The worlds of K = state.range(0) for a timed case; nullptr, with the case marked as failed,
+// when the two engines disagree on them (then neither engine's time means anything).
+const RectCase* AgreedCase(benchmark::State& state) {
+  const RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
+  if (!c.disagreement.empty()) {
+    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
+    return nullptr;
+  }
+  return &c;
+}
+
 void SetCaseCounters(benchmark::State& state, const RectCase& c, bool self = false) {
   state.counters["rects"] = static_cast<double>(c.field.rects.size());
   state.counters["hit_fraction"] = c.hit_fraction;
   state.counters["max_diff_m"] = c.max_difference;
-  if (self) state.counters["body_fraction"] = c.body_fraction;
+  // Every case reports the same counters (0 without the body): the CSV reporter aborts
+  // when a run lacks a counter that an earlier run, in the interleaved order, had.
+  state.counters["body_fraction"] = self ? c.body_fraction : 0.0;
 }
 
 void BM_ScanRects_Centibug(benchmark::State& state) {
-  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
-  if (!c.disagreement.empty()) {
-    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
-    return;
-  }
+  const RectCase* agreed = AgreedCase(state);
+  if (agreed == nullptr) return;
+  const RectCase& c = *agreed;
   const RangeSensorDef def = Sensor();
   std::size_t k = 0;
   for (auto _ : state) {
@@ -231,11 +242,9 @@ void BM_ScanRects_Centibug(benchmark::State& state) {
 }
 
 void BM_ScanRects_Box2d(benchmark::State& state) {
-  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
-  if (!c.disagreement.empty()) {
-    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
-    return;
-  }
+  const RectCase* agreed = AgreedCase(state);
+  if (agreed == nullptr) return;
+  const RectCase& c = *agreed;
   const RangeSensorDef def = Sensor();
   std::vector<double> ranges;
   std::size_t k = 0;
@@ -248,11 +257,9 @@ void BM_ScanRects_Box2d(benchmark::State& state) {
 
 // With self-occlusion: the default sensor (self_filter on) and the robot's own followers.
 void BM_ScanRects_CentibugSelf(benchmark::State& state) {
-  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
-  if (!c.disagreement.empty()) {
-    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
-    return;
-  }
+  const RectCase* agreed = AgreedCase(state);
+  if (agreed == nullptr) return;
+  const RectCase& c = *agreed;
   const RangeSensorDef def = Sensor();
   std::size_t k = 0;
   for (auto _ : state) {
@@ -264,11 +271,9 @@ void BM_ScanRects_CentibugSelf(benchmark::State& state) {
 }
 
 void BM_ScanRects_Box2dSelf(benchmark::State& state) {
-  RectCase& c = RectCaseFor(static_cast<int>(state.range(0)));
-  if (!c.disagreement.empty()) {
-    state.SkipWithError(("engines disagree: " + c.disagreement).c_str());
-    return;
-  }
+  const RectCase* agreed = AgreedCase(state);
+  if (agreed == nullptr) return;
+  const RectCase& c = *agreed;
   const RangeSensorDef def = Sensor();
   std::vector<double> ranges;
   std::size_t k = 0;

@@ -1,3 +1,5 @@
+// Trailer-aware safety of a leg for the decision engine: the followers' sweep predicted with
+// the robot's own N-trailer model (docs/robot.md "Trailer kinematics"; Altafini 2001).
 #include "planners/common/trailer_sweep.h"
 
 #include <algorithm>

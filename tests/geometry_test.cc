@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "centibug/random.h"
+#include "core/convexity.h"
 
 namespace centibug {
 namespace {
@@ -121,26 +122,6 @@ TEST(HullTest, OneAndTwoPoints) {
   EXPECT_EQ(two.vertices[0], (Vec2{1, 2}));
 }
 
-// The general turning test as IsConvex had it before its shortcut for triangles and
-// quadrilaterals (src/core/polygon.cc): the reference the shortcut must agree with.
-bool ConvexByTurning(const Polygon& polygon) {
-  const std::size_t n = polygon.vertices.size();
-  if (n < 3) return false;
-  int turn_sign = 0;
-  double total_turn = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 e1 = polygon.vertices[(i + 1) % n] - polygon.vertices[i];
-    const Vec2 e2 = polygon.vertices[(i + 2) % n] - polygon.vertices[(i + 1) % n];
-    const double cross = Cross(e1, e2);
-    total_turn += std::atan2(cross, Dot(e1, e2));
-    if (std::abs(cross) <= kGeomEps * Norm(e1) * Norm(e2)) continue;
-    const int sign = cross > 0.0 ? 1 : -1;
-    if (turn_sign != 0 && sign != turn_sign) return false;
-    turn_sign = sign;
-  }
-  return turn_sign != 0 && std::abs(std::abs(total_turn) - 2.0 * kPi) < 1e-6;
-}
-
 TEST(ShapePredicateTest, ConvexityShortcutAgreesWithTheTurningTest) {
   Rng rng(2026);
   int convex = 0;
@@ -167,7 +148,8 @@ TEST(ShapePredicateTest, ConvexityShortcutAgreesWithTheTurningTest) {
     if (kind == 4) polygon = MakeRectangle(Pose2{{rng.Uniform(-5.0, 5.0), 0.0},
                                                  rng.Uniform(-kPi, kPi)},
                                            rng.Uniform(1e-9, 2.0), rng.Uniform(1e-9, 2.0));
-    const bool expected = ConvexByTurning(polygon);
+    // The general test IsConvex falls back on: the shortcut must give its answer.
+    const bool expected = internal::IsConvexByTurning(polygon);
     ASSERT_EQ(IsConvex(polygon), expected) << "trial " << trial;
     convex += expected ? 1 : 0;
     ++tried;

@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "centibug/geometry.h"
+#include "core/convexity.h"
 #include "core/polygon_edges.h"
 
 namespace centibug {
@@ -44,10 +45,8 @@ double SignedArea(const Polygon& polygon) {
   return 0.5 * twice_area;
 }
 
-namespace {
+namespace internal {
 
-// The general convexity test: every turn that is not collinear (within a relative
-// tolerance) turns the same way, and the turns add up to one full turn.
 bool IsConvexByTurning(const Polygon& polygon) {
   const std::size_t n = polygon.vertices.size();
   if (n < 3) return false;
@@ -67,6 +66,10 @@ bool IsConvexByTurning(const Polygon& polygon) {
   // Same-sign turns are not enough: a pentagram turns one way but winds twice.
   return turn_sign != 0 && std::abs(std::abs(total_turn) - 2.0 * kPi) < 1e-6;
 }
+
+}  // namespace internal
+
+namespace {
 
 // IsConvexByTurning's answer for a triangle or quadrilateral whose every turn is clearly
 // away from collinear, without its atan2 and two hypot per vertex (a scan with the own
@@ -106,7 +109,7 @@ std::optional<bool> QuickConvexity(const Polygon& polygon) {
 
 bool IsConvex(const Polygon& polygon) {
   if (const std::optional<bool> quick = QuickConvexity(polygon)) return *quick;
-  return IsConvexByTurning(polygon);
+  return internal::IsConvexByTurning(polygon);
 }
 
 bool IsSimple(const Polygon& polygon) {

@@ -108,6 +108,16 @@ def _pair_depths(x, y, theta, pairs, half_length, half_width):
                                 c[:, j], s[:, j], half_length, half_width)
 
 
+def _first_bad(bad, amount):
+    """The rows (states or steps) with a violation in `bad` (R, C): how many, the first, and
+    that row's worst column by `amount` (R, C); None when no row has one."""
+    rows = np.nonzero(bad.any(axis=1))[0]
+    if rows.size == 0:
+        return None
+    r = int(rows[0])
+    return int(rows.size), r, int(np.argmax(np.where(bad[r], amount[r], -np.inf)))
+
+
 def _overlaps(report, states, pairs, half_length, half_width, describe):
     """Judges `pairs` (P, 2) of rakes in every state (S, N, 3) chunk by chunk into `report`."""
     if len(pairs) == 0 or len(states) == 0:
@@ -117,15 +127,14 @@ def _overlaps(report, states, pairs, half_length, half_width, describe):
         s = states[begin:begin + chunk]
         depth = _pair_depths(s[:, :, 0], s[:, :, 1], s[:, :, 2], pairs, half_length, half_width)
         bad = depth > TOL_M
-        rows = np.nonzero(bad.any(axis=1))[0]
-        if rows.size == 0:
+        found = _first_bad(bad, depth)
+        if found is None:
             continue
-        r = rows[0]
-        p = int(np.argmax(depth[r]))
-        first = describe(begin + int(r))
+        count, r, p = found
+        first = describe(begin + r)
         first.update({"rakes": [int(pairs[p, 0]), int(pairs[p, 1])],
                       "depth_m": float(depth[r, p])})
-        report.add(int(rows.size), float(depth[bad].max()), first)
+        report.add(count, float(depth[bad].max()), first)
 
 
 def judge_run(run):
@@ -173,14 +182,13 @@ def _joint_check(report, states, limit, describe):
     joint = wrap_angle(states[:, :-1, 2] - states[:, 1:, 2])   # (S, N-1): column j is joint j+1
     excess = np.abs(joint) - limit
     bad = excess > TOL_JOINT_RAD
-    rows = np.nonzero(bad.any(axis=1))[0]
-    if rows.size:
-        r = int(rows[0])
-        j = int(np.argmax(np.where(bad[r], excess[r], -np.inf)))
+    found = _first_bad(bad, excess)
+    if found is not None:
+        count, r, j = found
         first = describe(r)
         first.update({"joint": j + 1, "rakes": [j, j + 1], "angle_rad": float(joint[r, j]),
                       "limit_rad": float(limit)})
-        report.add(int(rows.size), float(excess[bad].max()), first)
+        report.add(count, float(excess[bad].max()), first)
 
 
 def slip_tolerance(body):
@@ -206,12 +214,11 @@ def _slip_check(report, run, states, step_gap):
     dx, dy = s1[:, :, 0] - s0[:, :, 0], s1[:, :, 1] - s0[:, :, 1]
     lateral = np.abs(np.cos(mean) * dy - np.sin(mean) * dx)   # (K, N-1)
     bad = lateral > tolerance
-    rows = np.nonzero(bad.any(axis=1))[0]
-    if rows.size:
-        r = int(rows[0])
-        f = int(np.argmax(np.where(bad[r], lateral[r], -np.inf)))
+    found = _first_bad(bad, lateral)
+    if found is not None:
+        count, r, f = found
         step, t = _step_and_time(run, int(one_step[r]) + 1)
-        report.add(int(rows.size), float(lateral[bad].max()),
+        report.add(count, float(lateral[bad].max()),
                    {"step": step, "time_s": t, "rake": f + 1, "lateral_m": float(lateral[r, f]),
                     "moved_m": float(np.hypot(dx[r, f], dy[r, f])), "tolerance_m": tolerance})
     return int(one_step.size)
@@ -224,13 +231,12 @@ def _hitch_check(report, states, hitch, describe):
     chord = np.hypot(np.diff(states[:, :, 0], axis=1), np.diff(states[:, :, 1], axis=1))
     error = np.abs(chord - hitch)
     bad = error > TOL_M
-    rows = np.nonzero(bad.any(axis=1))[0]
-    if rows.size:
-        r = int(rows[0])
-        p = int(np.argmax(np.where(bad[r], error[r], -np.inf)))
+    found = _first_bad(bad, error)
+    if found is not None:
+        count, r, p = found
         first = describe(r)
         first.update({"rakes": [p, p + 1], "distance_m": float(chord[r, p]), "hitch_m": hitch})
-        report.add(int(rows.size), float(error[bad].max()), first)
+        report.add(count, float(error[bad].max()), first)
 
 
 def _limit_check(report, run, change, limit):

@@ -105,6 +105,7 @@ TEST(TrailerChain, AgreesWithAnIndependentIntegrationRoundACorner) {
 TEST(TrailerChain, BarsStayRigidAndTrailersRollWithoutSideSlip) {
   const ChainDef def = TrailerDef();
   Chain chain(def, Pose2{{1.0, 2.0}, 0.3});
+  chain.RecordMidMove(true);
   Rng rng(7);
   double worst_bar = 0.0;
   double worst_slip = 0.0;
@@ -115,6 +116,7 @@ TEST(TrailerChain, BarsStayRigidAndTrailersRollWithoutSideSlip) {
     }
     std::vector<Pose2> before = chain.RakePoses();
     chain.Forward(0.01);
+    ASSERT_EQ(chain.MidMove().size(), 3u);  // every 3 of the 10 sub-steps, neither end
     std::vector<std::vector<Pose2>> stages;
     for (const MidMovePoses& mid : chain.MidMove()) stages.push_back(mid.rakes);
     stages.push_back(chain.RakePoses());

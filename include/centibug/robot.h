@@ -160,10 +160,11 @@ class Chain {
   /// was or is during a move along it (the simulator's swept test splits steps with them).
   /// follow_the_leader only (a trailer's followers depend on how the head got there).
   std::vector<Pose2> RakePosesAt(double head_arc, double head_heading) const;
-  /// Trailer only: the poses every 2.5 mm or so of the head's last Forward or Reverse
-  /// (neither end), for the simulator's swept test; empty after a turn or under
-  /// follow_the_leader.
+  /// Trailer only, once RecordMidMove(true): the poses every 2.5 mm or so of the head's last
+  /// Forward or Reverse (neither end), for the simulator's swept test; empty after a turn,
+  /// under follow_the_leader, or when not recording (a planner's predictions need none).
   const std::vector<MidMovePoses>& MidMove() const { return mid_move_; }
+  void RecordMidMove(bool on) { record_mid_move_ = on; }
   Polygon RakePolygon(int i) const;
   Pose2 Head() const { return RakePose(0); }
   /// Sensor pan relative to the head's heading [rad].
@@ -233,7 +234,6 @@ class Chain {
   /// towing the trailers, and records mid_move_. With `limit_spread`, stops before the
   /// heading spread would pass the joint limit; returns the fraction of the move made.
   double TowHead(Vec2 displacement, bool limit_spread);
-  ReverseMotion TrailerReverse(double distance, double max_turn);
 
   ChainDef def_;
   Path path_;
@@ -244,6 +244,7 @@ class Chain {
   /// Trailer: every rake's centre pose (the head's entry kept equal to path_ / head_heading_).
   std::vector<Pose2> trailer_poses_;
   std::vector<MidMovePoses> mid_move_;
+  bool record_mid_move_ = false;
 };
 
 }  // namespace centibug

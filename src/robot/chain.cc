@@ -214,32 +214,46 @@ double Chain::Forward(double distance) {
 // Backing retraces the path segment by segment. The head must face along the segment it
 // backs along; where it does not (it turned in place, or it reached a corner of its path)
 // it first turns toward it at the turn rate, exactly as it turned there on the way out.
-// Followers retrace their own places, since they are a function of the head's arc.
+// Follow-the-leader followers retrace their own places, since they are a function of the
+// head's arc; towed trailers are pushed instead (TowHead) and may jack-knife, which cuts the
+// turn or the move short.
 ReverseMotion Chain::Reverse(double distance, double max_turn) {
   ReverseMotion motion;
+  mid_move_.clear();
   if (!std::isfinite(distance) || distance <= 0.0 || !(max_turn >= 0.0)) return motion;
-  if (IsTrailer()) return TrailerReverse(distance, max_turn);
   const double reversible = ReversibleDistance();
   if (reversible <= 0.0) return motion;
   const Path::Segment behind = path_.SegmentBehind(s_);
   const double misalign = WrapAngle(AngleOf(behind.direction) - head_heading_);
   if (std::abs(misalign) > kAlongPath) {
-    motion.turned = std::copysign(std::min(std::abs(misalign), max_turn), misalign);
+    const double want = std::min(std::abs(misalign), max_turn);
+    const double allowed = IsTrailer() ? TrailerAllowedTurn(misalign > 0.0 ? 1 : -1) : want;
+    motion.turned = std::copysign(std::min(want, allowed), misalign);
+    motion.jackknife = allowed < want;
     head_heading_ = WrapAngle(head_heading_ + motion.turned);
+    if (IsTrailer()) trailer_poses_.front().heading = head_heading_;
     return motion;
   }
   const double to_corner = s_ - behind.start_arc;
-  motion.moved = std::min({distance, reversible, to_corner});
-  if (motion.moved <= 0.0) return motion;
+  const double want = std::min({distance, reversible, to_corner});
+  if (want <= 0.0) return motion;
+  head_heading_ = AngleOf(behind.direction);
+  double made = 1.0;  // the fraction of `want` backed
+  if (IsTrailer()) {
+    trailer_poses_.front().heading = head_heading_;
+    made = TowHead(behind.direction * -want, true);
+    motion.jackknife = made < 1.0;
+  }
+  motion.moved = want * made;
   // Land exactly on the corner or the start, so that no sliver of a segment is left.
-  if (motion.moved == to_corner) {
+  if (made == 1.0 && want == to_corner) {
     s_ = behind.start_arc;
-  } else if (motion.moved == reversible) {
+  } else if (made == 1.0 && want == reversible) {
     s_ = ChainLength(def_);
   } else {
     s_ -= motion.moved;
   }
-  head_heading_ = AngleOf(behind.direction);
+  if (IsTrailer()) trailer_poses_.front().position = path_.PointAt(s_);
   PlaceFollowers();
   ccw_room_.valid = cw_room_.valid = false;
   return motion;

@@ -20,8 +20,6 @@ constexpr double kMidMoveEvery = 2.5e-3;
 // Rounding allowance on the joint limit [rad] and the resolution of a jack-knife stop.
 constexpr double kSpreadSlack = 1e-12;
 constexpr int kStopBisections = 40;
-// How far the head's heading may differ from its path and still count as along it [rad].
-constexpr double kAlongPath = 1e-9;
 
 }  // namespace
 
@@ -73,50 +71,11 @@ double Chain::TowHead(Vec2 displacement, bool limit_spread) {
       return done + fits / steps;
     }
     trailer_poses_ = next;
-    if (k < steps && k % record_every == 0) mid_move_.push_back({fraction, trailer_poses_});
+    if (record_mid_move_ && k < steps && k % record_every == 0) {
+      mid_move_.push_back({fraction, trailer_poses_});
+    }
   }
   return 1.0;
-}
-
-// The head retraces its path as under follow_the_leader (Chain::Reverse); what differs is
-// that the trailers are pushed, not placed back where they were.
-ReverseMotion Chain::TrailerReverse(double distance, double max_turn) {
-  ReverseMotion motion;
-  mid_move_.clear();
-  const double reversible = ReversibleDistance();
-  if (reversible <= 0.0) return motion;
-  const Path::Segment behind = path_.SegmentBehind(s_);
-  const double misalign = WrapAngle(AngleOf(behind.direction) - head_heading_);
-  if (std::abs(misalign) > kAlongPath) {
-    const int sign = misalign > 0.0 ? 1 : -1;
-    const double want = std::min(std::abs(misalign), max_turn);
-    const double allowed = TrailerAllowedTurn(sign);
-    motion.turned = sign * std::min(want, allowed);
-    motion.jackknife = allowed < want;
-    head_heading_ = WrapAngle(head_heading_ + motion.turned);
-    trailer_poses_.front().heading = head_heading_;
-    ccw_room_.valid = cw_room_.valid = false;
-    return motion;
-  }
-  const double to_corner = s_ - behind.start_arc;
-  const double want = std::min({distance, reversible, to_corner});
-  if (want <= 0.0) return motion;
-  head_heading_ = AngleOf(behind.direction);
-  trailer_poses_.front().heading = head_heading_;
-  const double made = TowHead(behind.direction * -want, true);
-  motion.jackknife = made < 1.0;
-  motion.moved = want * made;
-  if (made == 1.0 && want == to_corner) {
-    s_ = behind.start_arc;  // exactly on the corner, so that no sliver of a segment is left
-  } else if (made == 1.0 && want == reversible) {
-    s_ = ChainLength(def_);
-  } else {
-    s_ -= motion.moved;
-  }
-  trailer_poses_.front().position = path_.PointAt(s_);
-  PlaceFollowers();
-  ccw_room_.valid = cw_room_.valid = false;
-  return motion;
 }
 
 }  // namespace centibug

@@ -156,6 +156,7 @@ struct Simulator::State {
         fault_rng(seed ^ kBeamFaultStream),
         odometry_rng(seed ^ kOdometryStream) {
     if (HasOdometryNoise(def.odometry)) odometry.emplace(def.odometry, chain.Head(), odometry_rng);
+    chain.RecordMidMove(true);  // the swept test of a trailer move
   }
   Chain chain;
   Rng rng;           // range noise

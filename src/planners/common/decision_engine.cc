@@ -346,6 +346,15 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
     mode_ = Deciding{};  // a step back for room, not a return to an earlier decision point
     return std::nullopt;
   }
+  // Arrived at the decision point backed to (the last one kept). Where it was recorded can
+  // differ from where the head stands: odometry drift, or the point lay on a branch of the
+  // path since abandoned (a step back for room, then on elsewhere), at the same odometry.
+  // It is this place now, so that its untried candidates are reopened here, and given up
+  // here if none is usable; else the same backtrack would be chosen again and again.
+  const Vec2 head = observation.rakes.front().position;
+  if (!waypoints_.empty() && Distance(waypoints_.back().position, head) >= kSamePlace) {
+    waypoints_.back().position = head;
+  }
   BeginDecisionPoint();
   ReopenAt(Here(observation));
   Collect(observation);

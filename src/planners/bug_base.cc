@@ -72,6 +72,7 @@ void BoundaryBugBase::Reset(const Problem& problem) {
   left_hit_ = false;
   back_at_hit_ = false;
   followed_arc_ = 0.0;
+  net_followed_arc_ = 0.0;
   hit_wall_.reset();
   path_length_ = 0.0;
   anchor_ = problem.start;
@@ -88,13 +89,20 @@ void BoundaryBugBase::Reset(const Problem& problem) {
 }
 
 void BoundaryBugBase::TrackFollowing(Vec2 head, bool forward) {
-  // Backing up retraces the path toward the hit point: that is no return to it.
-  if (!previous_head_ || !hit_ || !forward) return;
+  if (!previous_head_ || !hit_) return;
+  // Backing up retraces the path toward the hit point: that is no return to it. Nor is
+  // driving again what was backed over: a chain that backs and goes on near the hit point
+  // (room to turn a corner) would otherwise pass it with the arc of a loop it never made.
+  if (!forward) {
+    net_followed_arc_ = std::max(0.0, net_followed_arc_ - Distance(*previous_head_, head));
+    return;
+  }
   followed_arc_ += Distance(*previous_head_, head);
+  net_followed_arc_ += Distance(*previous_head_, head);
   if (Distance(head, *hit_) > std::max(3.0 * params_.step, clearance_)) left_hit_ = true;
   const double min_loop =
       std::max(6.0 * params_.step, kMinLoopFraction * 2.0 * kPi * clearance_);
-  if (!left_hit_ || followed_arc_ < min_loop ||
+  if (!left_hit_ || net_followed_arc_ < min_loop ||
       DistancePointSegment(*hit_, {*previous_head_, head}) > 2.0 * params_.step) {
     return;
   }
@@ -226,6 +234,7 @@ void BoundaryBugBase::BeginFollow(const Observation& observation, int side) {
   left_hit_ = false;
   back_at_hit_ = false;
   followed_arc_ = 0.0;
+  net_followed_arc_ = 0.0;
 }
 
 void BoundaryBugBase::ResumeFollow() {

@@ -123,6 +123,8 @@ class BoundaryBugBase : public Planner {
   bool left_hit_ = false;
   bool back_at_hit_ = false;
   double followed_arc_ = 0.0;
+  /// The part of followed_arc_ not since backed over [m]: what counts toward a loop.
+  double net_followed_arc_ = 0.0;
   std::optional<Vec2> hit_wall_;  ///< seen point nearest the hit point when following began
   double path_length_ = 0.0;
   Vec2 anchor_;               ///< where the head was when it last moved progress_radius_ away

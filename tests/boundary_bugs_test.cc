@@ -83,11 +83,12 @@ std::vector<Case> Cases() {
   // the simulator would judge a self-collision. Their boundary following plans for the head.
   // (The sensor's self-occlusion added the visbug21 and long_wall rows: walls behind the
   // body are no longer seen through it.)
+  // (Since followers may not leap along the path, docs/robot.md, tangentbug no longer curls
+  // on long_wall and enclosed_goal: it reaches the one and proves the other unreachable.)
   const std::pair<const char*, const char*> curled[] = {
-      {"tangentbug", "u_trap"},          {"tangentbug", "enclosed_goal"},
-      {"distbug", "movingai_random"},    {"tangentbug", "movingai_random"},
-      {"visbug21", "u_trap"},            {"visbug21", "u_trap_inside"},
-      {"tangentbug", "long_wall"}};
+      {"tangentbug", "u_trap"},          {"distbug", "movingai_random"},
+      {"tangentbug", "movingai_random"}, {"visbug21", "u_trap"},
+      {"visbug21", "u_trap_inside"}};
   for (Case& c : cases) {
     for (const auto& [planner, scene] : curled) {
       if (c.planner == planner && c.scene == scene) c.outcome = Outcome::kStuck;

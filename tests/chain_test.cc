@@ -201,6 +201,35 @@ TEST(ChainTest, JointLimitClampsTurns) {
   EXPECT_NEAR(chain.JointAngle(0), omega - 0.5, 1e-12);
 }
 
+// The largest leap [m] of a follower while the head moves from arc a to arc b of the path:
+// 0 when every follower slides. Halves the move while some follower moves more than 0.2 mm;
+// a follower that slides, even at the square root or a higher root of the head's motion
+// (next to a right-angle corner), moves less than that over 1e-15 m, a leap does not.
+double LeapBetween(const Chain& chain, double a, double b, const std::vector<Pose2>& at_a,
+                   const std::vector<Pose2>& at_b) {
+  double worst = 0.0;
+  for (std::size_t i = 1; i < at_a.size(); ++i) {
+    worst = std::max(worst, Distance(at_a[i].position, at_b[i].position));
+  }
+  if (worst < 2e-4) return 0.0;
+  if (b - a < 1e-15) return worst;
+  const double mid = 0.5 * (a + b);
+  const std::vector<Pose2> at_mid = chain.RakePosesAt(mid, 0.0);
+  return std::max(LeapBetween(chain, a, mid, at_a, at_mid), LeapBetween(chain, mid, b, at_mid, at_b));
+}
+
+// The largest follower leap while `chain` drives `distance` [m] straight on in steps of `step`.
+double LargestLeap(Chain chain, double distance, double step) {
+  double worst = 0.0;
+  for (double done = 0.0; done < distance - 1e-15;) {
+    const double from = chain.s();
+    done += chain.Forward(std::min(step, distance - done));
+    worst = std::max(worst, LeapBetween(chain, from, chain.s(), chain.RakePosesAt(from, 0.0),
+                                        chain.RakePosesAt(chain.s(), 0.0)));
+  }
+  return worst;
+}
+
 TEST(ChainTest, FollowerJointsLimitTurnsAfterACorner) {
   Chain chain(SixRakes(), {{0.0, 0.0}, 0.0});
   const double omega = chain.def().max_joint_angle;
@@ -213,9 +242,23 @@ TEST(ChainTest, FollowerJointsLimitTurnsAfterACorner) {
   EXPECT_LT(chain.JointAngle(0), omega - 0.2);
   EXPECT_NEAR(chain.AllowedTurn(+1), 0.0, kJointTolerance);
   EXPECT_NEAR(chain.Turn(0.1), 0.0, kJointTolerance);
-  // Turning back, the head's joint is the limit.
-  EXPECT_NEAR(chain.AllowedTurn(-1), omega + chain.JointAngle(0), kJointTolerance);
-  EXPECT_GT(chain.AllowedTurn(-1), omega + 0.5);
+  // Turning back, the head's joint alone would allow more than omega + 0.5; but past a right
+  // angle to the 16 mm just driven, rake 1 would leap back along the path once the head is
+  // one hitch along (the segment behind the corner heads back into the hitch's circle), so
+  // the turn stops at the right angle.
+  EXPECT_GT(omega + chain.JointAngle(0), omega + 0.5);
+  EXPECT_NEAR(chain.AllowedTurn(-1), kPi / 2.0, 1e-7);
+  ChainDef unlimited = SixRakes();
+  unlimited.max_joint_angle = kPi;
+  const auto twin_turned = [&](double turn) {  // the same drive without a joint limit
+    Chain twin(unlimited, {{0.0, 0.0}, 0.0});
+    twin.Turn(omega);
+    twin.Forward(0.016);
+    twin.Turn(turn);
+    return twin;
+  };
+  EXPECT_GT(LargestLeap(twin_turned(-kPi / 2.0 - 0.05), 1.5 * h, 0.01), 3e-3);
+  EXPECT_EQ(LargestLeap(twin_turned(-kPi / 2.0 + 0.01), 1.5 * h, 0.01), 0.0);
   // While rake 1 is still before the corner, no turn that way fits (rake 2 then sits next
   // to the right-angle corner, the singular place: a few microradians are rounding).
   chain.Forward(h - 0.016 - 1e-4);
@@ -320,6 +363,7 @@ TEST(ChainTest, AllowedTurnIsTheLargestThatFits) {
       just_fits.Turn(sign * allowed);
       EXPECT_LE(MaxJointDrivingOn(just_fits, 2.1 * h, 1e-4), omega + kJointTolerance)
           << "step " << k << " sign " << sign;
+      EXPECT_EQ(LargestLeap(just_fits, 1.1 * h, 0.01), 0.0) << "step " << k << " sign " << sign;
       const double more = allowed + 0.05;
       if (more > 2.0 * omega) continue;
       Chain too_far = free;
@@ -329,10 +373,13 @@ TEST(ChainTest, AllowedTurnIsTheLargestThatFits) {
       // overshoot by a hair only (e.g. when a rake is about to pass a corner that ends a
       // full-limit turn): the sampled drive may come within its resolution (about
       // omega / h * step) of the limit, most of the time it exceeds it.
+      // Or a follower would leap along the path instead of sliding (the other reason a turn
+      // is refused).
       const double worst = MaxJointDrivingOn(too_far, 1.1 * h, 2e-5);
-      EXPECT_GT(worst, omega - 1e-3) << "step " << k << " sign " << sign;
+      const bool leaps = LargestLeap(too_far, 1.1 * h, 0.01) > 0.0;
+      EXPECT_TRUE(worst > omega - 1e-3 || leaps) << "step " << k << " sign " << sign;
       ++tried;
-      if (worst > omega) ++exceeded;
+      if (worst > omega || leaps) ++exceeded;
     }
   }
   EXPECT_GT(follower_limited, 20);  // the followers, not just the head, set many limits
@@ -352,6 +399,34 @@ TEST(ChainTest, PartialTurnsBetweenShortDrivesKeepEveryJointWithinTheLimit) {
   }
   EXPECT_LE(worst, omega + kJointTolerance);
   EXPECT_GT(worst, 1.0);  // the test did bend the joints hard
+}
+
+// Creep-and-turn, as the planners drive round tight places: turns in place in turn-rate
+// steps (often stopped part-way), then one or a few 1 cm steps, and now and then a reverse.
+// No follower ever leaps along the path (before the leap rule, every one of these runs had
+// leaps of up to 5.7 cm where the head's path doubled back within a hitch).
+TEST(ChainTest, CreepAndTurnNeverMakesAFollowerLeap) {
+  Rng rng(3);
+  for (int run = 0; run < 12; ++run) {
+    ChainDef def = SixRakes();
+    def.max_joint_angle = run % 2 == 0 ? kPi / 2.0 : rng.Uniform(0.3, kPi / 2.0);
+    Chain chain(def, {{0.0, 0.0}, 0.0});
+    double worst = 0.0;
+    for (int leg = 0; leg < 120; ++leg) {
+      const double sign = rng.Uniform() < 0.5 ? 1.0 : -1.0;
+      const int turns = static_cast<int>(rng.Uniform(0.0, 40.0));
+      for (int k = 0; k < turns; ++k) chain.Turn(sign * 0.05);
+      if (rng.Uniform() < 0.1) BackUp(chain, rng.Uniform(0.0, 0.05));
+      const int steps = 1 + static_cast<int>(rng.Uniform(0.0, rng.Uniform() < 0.7 ? 2.0 : 20.0));
+      for (int k = 0; k < steps; ++k) {
+        const double from = chain.s();
+        chain.Forward(0.01);
+        worst = std::max(worst, LeapBetween(chain, from, chain.s(), chain.RakePosesAt(from, 0.0),
+                                            chain.RakePosesAt(chain.s(), 0.0)));
+      }
+    }
+    EXPECT_EQ(worst, 0.0) << "run " << run;
+  }
 }
 
 TEST(ChainTest, ReverseRetracesExactly) {

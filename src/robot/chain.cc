@@ -166,8 +166,12 @@ double Chain::ComputeAllowedTurn(int sign) const {
   if (FrontOnOneSegment()) return head_room;
   const double limit = omega + kJointSlack;
   const auto fits = [&](double turn) {
+    const double heading = head_heading_ + direction * turn;
+    if (robot_detail::ChordJumpsDrivingOn(path_, s_, heading, def_.hitch_spacing)) {
+      return false;
+    }
     return robot_detail::MaxJointDrivingOn(path_, s_, FrontBackArc(),
-                                           head_heading_ + direction * turn, def_.hitch_spacing,
+                                           heading, def_.hitch_spacing,
                                            size(), limit) <= limit;
   };
   if (fits(head_room)) return head_room;

@@ -81,4 +81,50 @@ double ChordForward(const Path& path, double arc, double chord) {
   return path.Length();
 }
 
+// The first crossing walking back is continuous in the centre except where the path, walked
+// back from the centre, touches the circle from inside and turns back in: there a follower
+// leaps from that point to the next crossing behind it (or back). Along a segment the squared
+// distance to the centre is convex, so it touches from inside only at a vertex W: one at
+// exactly `chord` from the centre, every point between the centre and W strictly inside
+// (W is the first crossing), and the segment behind W heading back inside. For a centre on
+// the drive, |W - (start + d u)| = chord is a quadratic in d; its roots in [0, chord] are
+// the only places to look. Only vertices within two chords of the drive's start can be
+// reached from a centre at most one chord along it.
+bool ChordJumpsDrivingOn(const Path& path, double s, double heading, double chord) {
+  const std::vector<Vec2>& points = path.points();
+  const std::vector<double>& arcs = path.arcs();
+  if (points.size() < 2) return false;
+  const Vec2 start = path.PointAt(s);
+  const Vec2 u = UnitFromAngle(heading);
+  const double chord2 = chord * chord;
+  // The path from the drive's start backward: `start`, then the vertices strictly behind s,
+  // up to the first one beyond two chords (which can only be the segment behind another).
+  std::vector<Vec2> back = {start};
+  const auto behind = static_cast<std::size_t>(
+      std::lower_bound(arcs.begin(), arcs.end(), s) - arcs.begin());
+  for (std::size_t k = behind; k-- > 0;) {
+    back.push_back(points[k]);
+    if (Dot(points[k] - start, points[k] - start) > 4.0 * chord2) break;
+  }
+  for (std::size_t j = 0; j + 1 < back.size(); ++j) {
+    const Vec2 w = back[j];
+    const Vec2 r = w - start;
+    const double b = Dot(r, u);
+    const double discriminant = b * b - (Dot(r, r) - chord2);
+    if (discriminant < 0.0) continue;
+    const double root = std::sqrt(discriminant);
+    for (const double d : {b - root, b + root}) {
+      if (d < 0.0 || d > chord) continue;
+      const Vec2 centre = start + u * d;
+      if (Dot(w - centre, back[j + 1] - w) >= 0.0) continue;  // the path leaves: it slides
+      bool first = true;
+      for (std::size_t i = 0; i < j && first; ++i) {
+        first = Dot(back[i] - centre, back[i] - centre) < chord2;
+      }
+      if (first) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace centibug::robot_detail

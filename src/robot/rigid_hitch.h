@@ -15,4 +15,10 @@ double ChordBack(const Path& path, double arc, double chord);
 /// of `chord`, or the path's length if there is none.
 double ChordForward(const Path& path, double arc, double chord);
 
+/// Whether ChordBack(., s + d, chord) jumps for some d in [0, chord] of a straight drive of
+/// the head from arc `s` of `path` (the path beyond s abandoned) along `heading` [rad]: where
+/// a follower one chord behind would leap along the path instead of sliding. Beyond d =
+/// chord the follower is on the drive itself and slides.
+bool ChordJumpsDrivingOn(const Path& path, double s, double heading, double chord);
+
 }  // namespace centibug::robot_detail

@@ -483,6 +483,24 @@ def test_an_unknown_kinematics_is_refused_with_its_line(tmp_path):
         judge(folder, str(bad))
 
 
+def test_a_joint_limit_outside_0_to_90_degrees_is_refused_as_the_loader_does(tmp_path):
+    # The loader accepts max_joint_angle_deg in (0, 90] only (docs/robot.md, "Why at most 90
+    # degrees per joint"); a judge that took more would judge a robot no run can have.
+    frames = _turn_in_place(math.radians(50))
+    folder, scenario = write_run(tmp_path / "90", frames, scenario_extra="  max_joint_angle_deg: 90\n")
+    assert judge(folder, scenario)["clean"]
+    for value in ("120", "90.5", "180", "0", "-10"):
+        folder, scenario = write_run(tmp_path / value, frames,
+                                     scenario_extra="  max_joint_angle_deg: %s\n" % value)
+        with pytest.raises(JudgeInputError, match=r"scenario\.yaml:5: robot\.max_joint_angle_deg: "
+                                                  r"must be in \(0, 90\], got %s$" % value):
+            judge(folder, scenario)
+        cli = subprocess.run([sys.executable, JUDGE, str(folder), "--scenario", scenario],
+                             capture_output=True, text=True)
+        assert cli.returncode == 2 and cli.stdout == ""
+        assert "scenario.yaml:5: robot.max_joint_angle_deg: must be in (0, 90]" in cli.stderr
+
+
 def test_rows_with_the_wrong_field_count_and_empty_traces_are_errors(tmp_path):
     folder, scenario = write_run(tmp_path / "run", drive_straight(5))
     trace = os.path.join(folder, "trace.csv")

@@ -23,6 +23,7 @@ DEFAULT_HITCH = 0.065
 DEFAULT_TURN_RATE_DEG = math.degrees(1.0)
 DEFAULT_SPEED = 0.2
 DEFAULT_JOINT_DEG = 90.0   # as ChainDef::max_joint_angle = pi / 2 when the key is absent
+MAX_JOINT_DEG = 90.0       # the largest limit the loader accepts
 DEFAULT_DT = 0.05
 # robot.kinematics: the first is the loader's default (the paper's model, absent key).
 KINEMATICS = ("follow_the_leader", "trailer")
@@ -161,9 +162,11 @@ def read_body(scenario_path):
         speed=number(robot, "speed", "robot.speed", DEFAULT_SPEED, 0, 1000),
         turn_rate=math.radians(number(robot, "turn_rate_deg", "robot.turn_rate_deg",
                                       DEFAULT_TURN_RATE_DEG, 0, 36000)),
+        # (0, 90] as the loader accepts it (docs/robot.md, "Why at most 90 degrees per
+        # joint"): beyond 90 degrees a chain pulled from the front would push its followers.
         max_joint_angle=math.radians(number(robot, "max_joint_angle_deg",
                                             "robot.max_joint_angle_deg", DEFAULT_JOINT_DEG, 0,
-                                            180)),
+                                            MAX_JOINT_DEG)),
         dt=number(sim, "dt", "sim.dt", DEFAULT_DT, 0, 0.25),
         kinematics=(_choice(robot["kinematics"], scenario_path, "robot.kinematics", KINEMATICS)
                     if "kinematics" in robot else KINEMATICS[0]),

@@ -28,10 +28,10 @@ def straight_chain(x, y, heading, rakes=6, hitch=HITCH):
 
 
 def write_run(folder, frames, start=(0.0, 0.0, 0.0), steps=None, pan=None, scenario_extra="",
-              result_extra=None):
-    """A run folder with trace.csv (one row per pose array of `frames`, (F, N, 3)),
-    result.json (plus `result_extra`'s keys) and scenario.yaml; returns (folder, scenario
-    path)."""
+              result_extra=None, commands=None):
+    """A run folder with trace.csv (one row per pose array of `frames`, (F, N, 3); the
+    command of every row `forward` unless `commands` gives them), result.json (plus
+    `result_extra`'s keys) and scenario.yaml; returns (folder, scenario path)."""
     frames = np.asarray(frames, dtype=float)
     count, rakes = frames.shape[0], frames.shape[1]
     steps = list(range(count)) if steps is None else list(steps)
@@ -42,7 +42,8 @@ def write_run(folder, frames, start=(0.0, 0.0, 0.0), steps=None, pan=None, scena
         header.append("sensor_pan")
     lines = [",".join(header)]
     for k in range(count):
-        cells = [str(steps[k]), repr((steps[k] + 1) * DT), "forward", "0.01", "0.01", "0", "1",
+        command = "forward" if commands is None else commands[k]
+        cells = [str(steps[k]), repr((steps[k] + 1) * DT), command, "0.01", "0.01", "0", "1",
                  "0"] + [repr(float(v)) for v in frames[k].reshape(-1)]
         if pan is not None:
             cells.append(repr(float(pan[k])))
@@ -130,3 +131,53 @@ def corner_commands(corners=3, turn=math.radians(60), step=0.01, straight=0.3):
         if turn - whole * TURN_RATE * DT > 0:
             commands.append(("turn", turn - whole * TURN_RATE * DT))
     return commands + [("forward", step)] * int(round(straight / step))
+
+
+def _chord_back(path, segment, point, hitch):
+    """Where a follower goes under follow_the_leader: the first point of the polyline `path`
+    (a list of (x, y), tail first) at straight distance `hitch` from `point`, walking back
+    from `point` (which lies on segment `segment`, path[segment] -> path[segment + 1]).
+    Returns (segment, (x, y)). Like the simulator's first-crossing placement, so it jumps
+    across a hairpin of the path narrower than the hitch (the defect follower_jump finds)."""
+    start = point
+    for j in range(segment, -1, -1):
+        ax, ay = start
+        bx, by = path[j]
+        ux, uy = bx - ax, by - ay
+        fx, fy = ax - point[0], ay - point[1]
+        a = ux * ux + uy * uy
+        b = 2.0 * (fx * ux + fy * uy)
+        c = fx * fx + fy * fy - hitch * hitch
+        disc = b * b - 4.0 * a * c
+        if a > 0.0 and disc >= 0.0:
+            # The walk starts inside the circle round `point`: it leaves at the larger root.
+            u = (-b + math.sqrt(disc)) / (2.0 * a)
+            if 0.0 <= u <= 1.0:
+                return j, (ax + u * ux, ay + u * uy)
+        start = path[j]
+    raise ValueError("the path is shorter than the chain")
+
+
+def follow_the_leader_frames(commands, rakes=6, hitch=HITCH):
+    """Frames of the paper's chain: the head drives along its heading (("forward", metres))
+    or turns in place (("turn", radians)), one command per step, from the origin along +x;
+    every follower sits on the head's path at the chord `hitch` behind its predecessor
+    (first crossing walking back) and faces it."""
+    path = [(-(rakes + 1) * hitch, 0.0), (0.0, 0.0)]   # the straight stretch, then the head
+    heading = 0.0
+    frames = []
+    for kind, amount in commands:
+        if kind == "turn":
+            heading += amount
+        else:
+            x, y = path[-1]
+            path.append((x + amount * math.cos(heading), y + amount * math.sin(heading)))
+        frame = np.zeros((rakes, 3))
+        frame[0] = (path[-1][0], path[-1][1], heading)
+        segment, point = len(path) - 2, path[-1]
+        for i in range(1, rakes):
+            segment, point = _chord_back(path, segment, point, hitch)
+            frame[i, :2] = point
+            frame[i, 2] = math.atan2(frame[i - 1, 1] - point[1], frame[i - 1, 0] - point[0])
+        frames.append(frame)
+    return np.stack(frames)

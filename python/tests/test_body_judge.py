@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from judge_helpers import (CLI, DT, HITCH, JUDGE, SOURCE_DIR, TURN_RATE, corner_commands,
-                           drive_straight, straight_chain, trailer_frames, write_run)
+                           drive_straight, follow_the_leader_frames, straight_chain,
+                           trailer_frames, write_run)
 
 import body_judge  # noqa: E402  (tests/judge, put on sys.path by judge_helpers)
 from rect_geometry import penetration_depth, rectangle_corners  # noqa: E402
@@ -179,7 +180,8 @@ def test_neighbours_closer_than_their_bodies_are_an_adjacent_overlap_and_a_hitch
     frames.append(squeezed)
     folder, scenario = write_run(tmp_path / "run", frames)
     result = judge(folder, scenario)
-    assert kinds_found(result) == {"adjacent_overlap", "hitch"}
+    # Rakes 2-5 moved 0.025 m while the rakes ahead stood still: a follower jump too.
+    assert kinds_found(result) == {"adjacent_overlap", "hitch", "follower_jump"}
     adjacent = result["violations"]["adjacent_overlap"]
     assert adjacent["first"]["rakes"] == [1, 2]
     assert adjacent["first"]["depth_m"] == pytest.approx(0.01)
@@ -337,6 +339,140 @@ def test_slip_is_not_judged_across_the_rows_a_thinned_trace_skips(tmp_path):
     assert result["clean"] and result["slip_steps_checked"] == 0
 
 
+def _turns(degrees):
+    """Turn-in-place commands at the full rate for `degrees` (the last step the remainder)."""
+    whole = int(math.radians(degrees) / (TURN_RATE * DT) + 1e-9)
+    rest = math.radians(degrees) - whole * TURN_RATE * DT
+    return [("turn", TURN_RATE * DT)] * whole + ([("turn", rest)] if rest > 1e-12 else [])
+
+
+def _moves(frames):
+    """(F - 1, N): every rake's centre displacement between consecutive frames."""
+    step = np.diff(frames[:, :, :2], axis=0)
+    return np.hypot(step[:, :, 0], step[:, :, 1])
+
+
+def test_a_follower_rounding_a_right_angle_corner_is_no_jump(tmp_path):
+    # The paper's chain through a 90-degree corner: each follower in turn arrives at the
+    # corner with its bar perpendicular to its leg and moves sqrt(D (2 L - D)) = 0.0346 m in
+    # that step while its predecessor moves D = 0.01 m (the bound, reached exactly).
+    frames = follow_the_leader_frames([("forward", 0.01)] * 30 + _turns(90) +
+                                      [("forward", 0.01)] * 60)
+    moves = _moves(frames)
+    assert moves[:, 1:].max() == pytest.approx(math.sqrt(0.01 * (2 * HITCH - 0.01)), rel=1e-9)
+    assert moves[:, 1:].max() / moves[:, :1].max() > 3.4   # no ratio rule could pass it
+    folder, scenario = write_run(tmp_path / "corner", frames)
+    assert judge(folder, scenario)["clean"]
+
+
+def test_a_follower_jumping_across_a_hairpin_of_the_path_is_found(tmp_path):
+    # Two 80-degree turns 2 cm apart: a hairpin narrower than the hitch. A follower placed at
+    # the first crossing of its predecessor's circle with the path (the defect of the
+    # follow_the_leader model) jumps across it: 0.098 m while the head moves 0.01 m.
+    commands = ([("forward", 0.01)] * 30 + _turns(80) + [("forward", 0.01)] * 2 + _turns(80) +
+                [("forward", 0.01)] * 60)
+    frames = follow_the_leader_frames(commands)
+    moves = _moves(frames)
+    step = int(np.argmax(moves[:, 1])) + 1   # the frame rake 1 jumps to
+    folder, scenario = write_run(tmp_path / "hairpin", frames)
+    result = judge(folder, scenario)
+    jump = result["violations"]["follower_jump"]
+    assert jump["first"]["step"] == step and jump["first"]["rake"] == 1
+    assert jump["first"]["moved_m"] == pytest.approx(moves[step - 1, 1])
+    assert jump["first"]["moved_m"] > 0.09
+    assert jump["first"]["predecessor_moved_m"] == pytest.approx(0.01)
+    assert jump["first"]["head_moved_m"] == pytest.approx(0.01)
+    assert jump["first"]["limit_m"] == pytest.approx(
+        body_judge.JUMP_MARGIN * math.sqrt(0.01 * (2 * HITCH - 0.01)) + body_judge.TOL_JUMP_M)
+    # Every follower jumps across it in its turn, one step each, while its predecessor
+    # moves 0.01 m; rakes 2 and 4 furthest, 0.106 m.
+    assert jump["frames"] == 5 and jump["worst"] == pytest.approx(0.10590, abs=1e-5)
+    cli = subprocess.run([sys.executable, JUDGE, str(folder), "--scenario", scenario],
+                         capture_output=True, text=True)
+    assert cli.returncode == 1 and "follower_jump" in cli.stdout
+
+
+def test_a_follower_moving_while_its_predecessor_stands_is_a_jump_for_both_models(tmp_path):
+    # The head turns in place; rake 4 is swung round rake 3 by 1 cm (the bars stay exact).
+    for extra in ("", TRAILER):
+        frames = _turn_in_place(0.5)
+        swung = frames[-1].copy()
+        bar = math.pi + 0.01 / HITCH          # from rake 3, turned by 1 cm of arc
+        swung[4, :2] = swung[3, :2] + HITCH * np.array([math.cos(bar), math.sin(bar)])
+        swung[5, :2] = swung[4, :2] - HITCH * np.array([1.0, 0.0])
+        swung[4, 2] = math.atan2(swung[3, 1] - swung[4, 1], swung[3, 0] - swung[4, 0])
+        folder, scenario = write_run(tmp_path / ("swing" + str(bool(extra))), frames + [swung],
+                                     scenario_extra=extra)
+        jump = judge(folder, scenario)["violations"]["follower_jump"]
+        assert jump["first"]["step"] == len(frames) and jump["first"]["rake"] == 4, extra
+        assert jump["first"]["predecessor_moved_m"] == 0.0
+        assert jump["first"]["limit_m"] == pytest.approx(body_judge.TOL_JUMP_M)
+        # Within the absolute allowance (0.1 mm) it is no jump.
+        frames2 = _turn_in_place(0.5)
+        nudged = frames2[-1].copy()
+        bar = math.pi + 5e-5 / HITCH
+        nudged[4, :2] = nudged[3, :2] + HITCH * np.array([math.cos(bar), math.sin(bar)])
+        nudged[5, :2] = nudged[4, :2] - HITCH * np.array([1.0, 0.0])
+        nudged[4, 2] = math.atan2(nudged[3, 1] - nudged[4, 1], nudged[3, 0] - nudged[4, 0])
+        folder, scenario = write_run(tmp_path / ("nudge" + str(bool(extra))),
+                                     frames2 + [nudged], scenario_extra=extra)
+        assert judge(folder, scenario)["violations"]["follower_jump"]["frames"] == 0, extra
+
+
+def test_the_jump_limit_is_the_right_angle_corner_bound_with_its_margin():
+    limit = body_judge.jump_limit(np.array([0.0, 0.01, HITCH, 0.1]), HITCH)
+    assert limit[0] == body_judge.TOL_JUMP_M
+    assert limit[1] == pytest.approx(1.1 * math.sqrt(0.01 * (2 * HITCH - 0.01)) + 1e-4)
+    assert limit[2] == pytest.approx(1.1 * HITCH + 1e-4)
+    assert limit[3] == pytest.approx(0.1 + 2 * HITCH + 1e-4)   # longer than the hitch: coarse
+
+
+def _backed(frames, metres=0.01):
+    """`frames` plus one frame with the whole (straight, along +x) chain backed `metres`."""
+    back = frames[-1].copy()
+    back[:, 0] -= metres
+    return np.concatenate([frames, back[None]])
+
+
+def test_a_trailer_backing_without_a_reverse_command_is_trailer_backward(tmp_path):
+    # Drive 20 steps, then the whole train rolls back 1 cm: fine when the step's command is
+    # reverse, a violation for any other command (nothing pushes a trailer back).
+    frames = _backed(drive_straight(20))
+    for command in ("forward", "turn", "stop", "pan"):
+        commands = ["forward"] * 20 + [command]
+        folder, scenario = write_run(tmp_path / command, frames, commands=commands,
+                                     scenario_extra=TRAILER)
+        result = judge(folder, scenario)
+        assert kinds_found(result) == {"trailer_backward"}, command
+        back = result["violations"]["trailer_backward"]
+        assert back["frames"] == 1 and back["first"]["step"] == 20
+        assert back["first"]["rake"] == 1 and back["first"]["command"] == command
+        assert back["first"]["along_m"] == pytest.approx(-0.01)
+        assert back["worst"] == pytest.approx(0.01)
+        assert back["first"]["tolerance_m"] == body_judge.TOL_BACKWARD_M
+    folder, scenario = write_run(tmp_path / "reverse", frames,
+                                 commands=["forward"] * 20 + ["reverse"], scenario_extra=TRAILER)
+    assert judge(folder, scenario)["clean"]
+    # Under follow_the_leader it is not judged.
+    folder, scenario = write_run(tmp_path / "ftl", frames)
+    assert judge(folder, scenario)["clean"]
+    # A roll back within the tolerance (0.1 mm) passes.
+    frames = _backed(drive_straight(20), metres=5e-5)
+    folder, scenario = write_run(tmp_path / "small", frames, scenario_extra=TRAILER)
+    assert judge(folder, scenario)["clean"]
+
+
+def test_a_true_tractrix_chain_never_rolls_backward(tmp_path):
+    # Through three 60-degree corners the followers swing, slow down and speed up, but each
+    # rolls forward (or stands, while the head turns in place) in every step.
+    commands = corner_commands()
+    frames = trailer_frames(commands)
+    folder, scenario = write_run(tmp_path / "run", frames, commands=[c for c, _ in commands],
+                                 scenario_extra=TRAILER)
+    result = judge(folder, scenario)
+    assert result["clean"], kinds_found(result)
+
+
 def test_the_simulators_self_collision_count_is_compared_when_result_json_has_it(tmp_path):
     clean = drive_straight(5)
     curled = list(clean) + [clean[-1].copy()]
@@ -487,13 +623,14 @@ def test_a_joint_limit_outside_0_to_90_degrees_is_refused_as_the_loader_does(tmp
     # The loader accepts max_joint_angle_deg in (0, 90] only (docs/robot.md, "Why at most 90
     # degrees per joint"); a judge that took more would judge a robot no run can have.
     frames = _turn_in_place(math.radians(50))
-    folder, scenario = write_run(tmp_path / "90", frames, scenario_extra="  max_joint_angle_deg: 90\n")
+    folder, scenario = write_run(tmp_path / "90", frames,
+                                 scenario_extra="  max_joint_angle_deg: 90\n")
     assert judge(folder, scenario)["clean"]
     for value in ("120", "90.5", "180", "0", "-10"):
         folder, scenario = write_run(tmp_path / value, frames,
                                      scenario_extra="  max_joint_angle_deg: %s\n" % value)
-        with pytest.raises(JudgeInputError, match=r"scenario\.yaml:5: robot\.max_joint_angle_deg: "
-                                                  r"must be in \(0, 90\], got %s$" % value):
+        with pytest.raises(JudgeInputError, match=r"scenario\.yaml:5: robot\.max_joint_angle_"
+                                                  r"deg: must be in \(0, 90\], got %s$" % value):
             judge(folder, scenario)
         cli = subprocess.run([sys.executable, JUDGE, str(folder), "--scenario", scenario],
                              capture_output=True, text=True)
@@ -534,14 +671,19 @@ def test_missing_files_and_columns_are_errors(tmp_path):
 # --- real runs of the CLI -----------------------------------------------------------------
 
 # A few canonical scenes x planners: after issue 10 (rigid hitch, reversing within the turn
-# rate, self-collision avoided) every one of them must be clean in every check.
-REAL_RUNS = [("open_field", "mcsb"), ("u_trap", "mcsb"), ("u_trap_inside", "mcsb"),
-             ("long_wall", "bug2"), ("enclosed_goal", "mcsb"), ("small_maze", "csb"),
-             ("static_field", "tangentbug")]
+# rate, self-collision avoided) every one of them must be clean in every check, except the
+# follow_the_leader model's known defect: a follower placed at the first crossing of its
+# predecessor's circle with the head's path jumps across a hairpin of the path
+# (follower_jump; small_maze x csb: rake 1 moves 0.041 m at step 1302 while the head moves
+# 0.01 m, five steps up to 0.049 m). When the model is fixed, this test says so.
+REAL_RUNS = [("open_field", "mcsb", set()), ("u_trap", "mcsb", set()),
+             ("u_trap_inside", "mcsb", set()), ("long_wall", "bug2", set()),
+             ("enclosed_goal", "mcsb", set()), ("small_maze", "csb", {"follower_jump"}),
+             ("static_field", "tangentbug", set())]
 
 
-@pytest.mark.parametrize("scene,planner", REAL_RUNS)
-def test_real_runs_of_the_cli_are_physically_possible(tmp_path, scene, planner):
+@pytest.mark.parametrize("scene,planner,known", REAL_RUNS)
+def test_real_runs_of_the_cli_are_physically_possible(tmp_path, scene, planner, known):
     scenario = os.path.join(SOURCE_DIR, "scenarios", scene + ".yaml")
     out = tmp_path / "out"
     run = subprocess.run([CLI, "run", scenario, "--planner", planner, "--quiet", "--out",
@@ -549,4 +691,4 @@ def test_real_runs_of_the_cli_are_physically_possible(tmp_path, scene, planner):
     assert run.returncode in (0, 2), run.stderr   # reached, or another outcome
     result = judge(str(out), scenario)
     bad = {kind: v for kind, v in result["violations"].items() if v["frames"]}
-    assert not bad, "%s x %s: %s" % (scene, planner, json.dumps(bad))
+    assert set(bad) == known, "%s x %s: %s" % (scene, planner, json.dumps(bad))

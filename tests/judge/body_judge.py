@@ -16,6 +16,13 @@ Checks, on the initial pose and every frame (docs/body-judge.md):
   slip              (robot.kinematics: trailer only) a follower's centre moved sideways to its
                     heading between two frames one step apart (> slip_tolerance: TOL_SLIP_M,
                     more for steps longer than ~0.01 m)
+  follower_jump     between two frames one step apart, a follower's centre moved further
+                    than its predecessor's move D could pull it continuously: more than
+                    JUMP_MARGIN * sqrt(D (2 L - D)) + TOL_JUMP_M (L the hitch; the chord of
+                    a follower rounding a right-angle corner), both kinematics
+  trailer_backward  (trailer only) between two frames one step apart whose step's command is
+                    not `reverse`, a follower's centre moved against the mean of its two
+                    headings (by more than TOL_BACKWARD_M)
 
 Usage:
   body_judge.py RUN_DIR --scenario SCENARIO.yaml [--json]
@@ -64,10 +71,40 @@ TOL_JOINT_RAD = 1e-6
 # longer than ~0.01 m at the default hitch; 0.0123 m at 1 m/s: coarse, but sound).
 TOL_SLIP_M = 1e-4
 SLIP_MARGIN = 5.0
+# A follower's centre is held at the hitch L from its predecessor's and moves continuously
+# (along the head's path under follow_the_leader, along its own heading as a trailer), so
+# it moves little more than its predecessor, except where it rounds a corner: with the
+# predecessor a distance s past a corner of angle theta <= 90 degrees on the outgoing leg,
+# the follower is x(s) = sqrt(L^2 - s^2 sin^2 theta) - s cos theta before the corner, and
+# while the predecessor moves the last D to s = L the follower moves x(L - D), largest at
+# theta = 90 degrees: sqrt(D (2 L - D)) (x grows with theta), 0.0346 m for D = 0.01 m and
+# L = 0.065 m, the square root of the singular placement of docs/robot.md ("Why at most 90
+# degrees per joint"). A corner of more than 90 degrees (a hairpin of the head's path)
+# cannot be rounded continuously: the bar becomes perpendicular to the path before the
+# follower reaches the corner and a follower placed on the path jumps across it (by
+# 2 L |cos theta| more). Measured on the canonical scenes x 4 planners x both kinematics
+# (614,000 follower-steps): under trailer no follower moved more than its predecessor; under
+# follow_the_leader the ordinary right-angle corners reach 0.97-1.008 of the bound, corners a
+# degree or two past 90 degrees 1.02-1.07, and the hairpin jumps 1.13-1.51 (movingai_random x
+# cpb, step 1169: rake 2 moves 0.0392 m from rake 1's 0.0100 m, and rakes 3-5 4-5.7 cm). So
+# the limit is JUMP_MARGIN times the right-angle bound: a jump of ~5 mm at D = 0.01 m. The
+# bound does not use max_joint_angle: the path's corners are not the joints (two turns in
+# less than a hitch make one sharper corner), and 90 degrees is the largest continuous one.
+JUMP_MARGIN = 1.1
+# Plus an absolute allowance: the jumps are centimetres, and a follower misplaced by less
+# (a micrometre off its hitch, say) is the hitch check's to find, at 1e-9 m.
+TOL_JUMP_M = 1e-4
+# A trailer rolls backward only when pushed. The simulator's followers i >= 2 are towed by
+# their leader's chord over each ~1 mm sub-step, off its heading by up to h * dtheta / 2
+# (the slip term above), so with a joint near 90 degrees a follower may roll back by that,
+# well below TOL_SLIP_M; the backward rolls this check is for are a reverse step's (up to
+# v * dt, 0.01 m). Measured on the same trailer runs: no follower moved backward at all in a
+# step that was not a reverse (0.0 m at worst).
+TOL_BACKWARD_M = TOL_SLIP_M
 SWEEP_SUBSTEPS = 4          # inner instants at 1/4, 2/4, 3/4 of each step
 CHUNK_ELEMENTS = 1 << 20    # frames x pairs judged per numpy call (bounds memory)
 KINDS = ("self_overlap", "adjacent_overlap", "turn_rate", "pan_rate", "hitch", "sweep_overlap",
-         "joint_limit", "slip")
+         "joint_limit", "slip", "follower_jump", "trailer_backward")
 # The model whose followers may not slip (run_reader.KINEMATICS); the paper's
 # follow_the_leader followers slide sideways at every corner of the head's path by design.
 NON_HOLONOMIC = "trailer"
@@ -138,7 +175,9 @@ def _overlaps(report, states, pairs, half_length, half_width, describe):
 
 
 def judge_run(run):
-    """Every check on one run; returns {kind: KindReport} and the number of states judged."""
+    """Every check on one run; returns {kind: KindReport}, the number of states judged and
+    {kind: steps judged} for the checks of one-step rows only (slip, follower_jump,
+    trailer_backward)."""
     body = run.body
     a, b = body.half_length, body.half_width
     n = body.rakes
@@ -168,10 +207,15 @@ def judge_run(run):
     _hitch_check(reports["hitch"], states, body.hitch_spacing, at_state)
     _sweep(reports["sweep_overlap"], run, states, far, a, b)
     _joint_check(reports["joint_limit"], states, body.max_joint_angle, at_state)
-    slip_steps = 0
+    one_step = np.nonzero(step_gap == 1)[0]   # state k -> k + 1 for these k
+    checked = {"slip": 0, "follower_jump": _jump_check(reports["follower_jump"], run, states,
+                                                      one_step),
+               "trailer_backward": 0}
     if body.kinematics == NON_HOLONOMIC:
-        slip_steps = _slip_check(reports["slip"], run, states, step_gap)
-    return reports, len(states), slip_steps
+        checked["slip"] = _slip_check(reports["slip"], run, states, one_step)
+        checked["trailer_backward"] = _backward_check(reports["trailer_backward"], run, states,
+                                                      one_step)
+    return reports, len(states), checked
 
 
 def _joint_check(report, states, limit, describe):
@@ -199,7 +243,7 @@ def slip_tolerance(body):
     return max(TOL_SLIP_M, SLIP_MARGIN * most ** 3 / (12.0 * body.hitch_spacing ** 2))
 
 
-def _slip_check(report, run, states, step_gap):
+def _slip_check(report, run, states, one_step):
     """The wheel constraint of a trailer: between two states one step apart, every
     follower's centre displacement lies along the mean of its two headings; the lateral
     component may not exceed slip_tolerance. Rows further apart (a thinned trace) are
@@ -208,7 +252,6 @@ def _slip_check(report, run, states, step_gap):
     if states.shape[1] < 2:
         return 0
     tolerance = slip_tolerance(run.body)
-    one_step = np.nonzero(step_gap == 1)[0]   # state k -> k + 1 for these k
     s0, s1 = states[one_step, 1:], states[one_step + 1, 1:]   # followers only
     mean = s0[:, :, 2] + 0.5 * wrap_angle(s1[:, :, 2] - s0[:, :, 2])
     dx, dy = s1[:, :, 0] - s0[:, :, 0], s1[:, :, 1] - s0[:, :, 1]
@@ -222,6 +265,75 @@ def _slip_check(report, run, states, step_gap):
                    {"step": step, "time_s": t, "rake": f + 1, "lateral_m": float(lateral[r, f]),
                     "moved_m": float(np.hypot(dx[r, f], dy[r, f])), "tolerance_m": tolerance})
     return int(one_step.size)
+
+
+def jump_limit(predecessor_moved, hitch):
+    """The most [m] a follower's centre may move in one step when its predecessor's centre
+    moved `predecessor_moved` (D, the chord) at the hitch `hitch` (L): JUMP_MARGIN times
+    sqrt(D (2 L - D)), the chord of a follower rounding a right-angle corner (JUMP_MARGIN
+    above; >= D for D <= L), plus TOL_JUMP_M. A step as long as the hitch is bounded only by the
+    triangle inequality, D + 2 L: the corner argument needs the predecessor on one leg."""
+    d = np.asarray(predecessor_moved, dtype=float)
+    corner = np.sqrt(np.clip(d * (2.0 * hitch - d), 0.0, None))
+    return np.where(d <= hitch, JUMP_MARGIN * corner, d + 2.0 * hitch) + TOL_JUMP_M
+
+
+def _jump_check(report, run, states, one_step):
+    """Continuity of the followers: between two states one step apart, no follower's centre
+    may move more than jump_limit of its predecessor's move (both kinematics). Rows further
+    apart (a thinned trace) are skipped: the limit is concave in the predecessor's move, so
+    the sum over the skipped steps is not bounded by the limit of their sum. Returns the
+    number of steps judged."""
+    if states.shape[1] < 2 or one_step.size == 0:
+        return 0
+    s0, s1 = states[one_step], states[one_step + 1]
+    moved = np.hypot(s1[:, :, 0] - s0[:, :, 0], s1[:, :, 1] - s0[:, :, 1])   # (K, N)
+    limit = jump_limit(moved[:, :-1], run.body.hitch_spacing)   # follower i's, from i - 1
+    follower = moved[:, 1:]
+    bad = follower > limit
+    found = _first_bad(bad, follower - limit)
+    if found is not None:
+        count, r, f = found
+        step, t = _step_and_time(run, int(one_step[r]) + 1)
+        report.add(count, float(follower[bad].max()),
+                   {"step": step, "time_s": t, "rake": f + 1, "moved_m": float(follower[r, f]),
+                    "predecessor_moved_m": float(moved[r, f]),
+                    "head_moved_m": float(moved[r, 0]), "limit_m": float(limit[r, f])})
+    return int(one_step.size)
+
+
+def backward_tolerance(body):
+    """How far [m] a trailer follower may move against its heading in a step in which the
+    head did not reverse (TOL_BACKWARD_M above): a head whose centre is off its axle swings
+    that centre by up to AC * omega * dt as it turns in place."""
+    return max(TOL_BACKWARD_M, body.axle_to_centre * body.turn_rate * body.dt)
+
+
+def _backward_check(report, run, states, one_step):
+    """A trailer rolls backward only when pushed: between two states one step apart whose
+    step's command is not `reverse`, every follower's centre displacement along the mean of
+    its two headings must be >= -backward_tolerance. (Driving forward with every joint
+    within 90 degrees, each predecessor's centre moves with a component >= 0 along the bar
+    to its follower, so the follower rolls forward or stands; turning in place, panning or
+    stopping moves no follower.) Returns the number of steps judged."""
+    if states.shape[1] < 2 or one_step.size == 0:
+        return 0
+    judged = one_step[run.commands[one_step] != "reverse"]   # the step of state k + 1
+    tolerance = backward_tolerance(run.body)
+    s0, s1 = states[judged, 1:], states[judged + 1, 1:]   # followers only
+    mean = s0[:, :, 2] + 0.5 * wrap_angle(s1[:, :, 2] - s0[:, :, 2])
+    along = (np.cos(mean) * (s1[:, :, 0] - s0[:, :, 0]) +
+             np.sin(mean) * (s1[:, :, 1] - s0[:, :, 1]))   # (K, N-1), < 0: backward
+    bad = along < -tolerance
+    found = _first_bad(bad, -along)
+    if found is not None:
+        count, r, f = found
+        k = int(judged[r])
+        step, t = _step_and_time(run, k + 1)
+        report.add(count, float(-along[bad].min()),
+                   {"step": step, "time_s": t, "rake": f + 1, "along_m": float(along[r, f]),
+                    "command": str(run.commands[k]), "tolerance_m": tolerance})
+    return int(judged.size)
 
 
 def _hitch_check(report, states, hitch, describe):
@@ -303,7 +415,7 @@ def agrees_with_simulator(run, reports):
     return (count > 0) == any(reports[kind].frames for kind in BODY_CONTACT_KINDS)
 
 
-def summary(run, reports, states, slip_steps, seconds):
+def summary(run, reports, states, checked, seconds):
     """The JSON summary of one run."""
     return {
         "simulator_self_collisions": run.result.get("collisions_self"),
@@ -318,7 +430,9 @@ def summary(run, reports, states, slip_steps, seconds):
         "violations": {kind: reports[kind].as_dict() for kind in KINDS},
         "pan_checked": run.pan is not None,
         "kinematics": run.body.kinematics,
-        "slip_steps_checked": slip_steps,
+        "slip_steps_checked": checked["slip"],
+        "jump_steps_checked": checked["follower_jump"],
+        "backward_steps_checked": checked["trailer_backward"],
         "judge_seconds": seconds,
     }
 
@@ -326,8 +440,8 @@ def summary(run, reports, states, slip_steps, seconds):
 def judge_folder(folder, scenario_path):
     begin = time.perf_counter()
     run = read_run(folder, scenario_path)
-    reports, states, slip_steps = judge_run(run)
-    return summary(run, reports, states, slip_steps, time.perf_counter() - begin)
+    reports, states, checked = judge_run(run)
+    return summary(run, reports, states, checked, time.perf_counter() - begin)
 
 
 def format_text(result):

@@ -29,6 +29,9 @@ DEFAULT_DT = 0.05
 KINEMATICS = ("follow_the_leader", "trailer")
 # Column names a trace may give the sensor pan under (trace.csv has none today).
 PAN_COLUMNS = ("sensor_pan", "pan", "pan_rad")
+# The trace's `command` column: what the planner commanded in the row's step (docs/outputs.md,
+# CommandName in src/output/render_common.cc). Only `reverse` backs the head.
+COMMANDS = ("stop", "turn", "forward", "reverse", "pan")
 
 
 class JudgeInputError(Exception):
@@ -79,6 +82,7 @@ class Run:
     initial: np.ndarray        # (N, 3)
     pan: Optional[np.ndarray]  # (F,) rad, when the trace has a pan column
     result: dict               # result.json
+    commands: Optional[np.ndarray] = None   # (F,) str, one of COMMANDS (the row's own step)
 
 
 # --- scenario YAML ------------------------------------------------------------------------
@@ -197,7 +201,8 @@ def read_result(path):
 
 
 def read_trace(path):
-    """(header, steps, times, poses (F, N, 3), pan or None) of a trace.csv."""
+    """(header, steps, times, poses (F, N, 3), pan or None, commands (F,) str) of a
+    trace.csv."""
     try:
         with open(path, encoding="utf-8") as f:
             lines = f.read().splitlines()
@@ -218,7 +223,7 @@ def read_trace(path):
             raise JudgeInputError(path, k + 2, "", "%d fields, the header has %d" %
                                   (row.count(",") + 1, len(header)))
     index = {name: i for i, name in enumerate(header)}
-    for name in ("step", "time_s", "x0", "y0", "heading0"):
+    for name in ("step", "time_s", "command", "x0", "y0", "heading0"):
         if name not in index:
             raise JudgeInputError(path, 1, name, "missing column")
     rakes = 0
@@ -242,7 +247,18 @@ def read_trace(path):
         raise JudgeInputError(path, int(bad[0]) + 3, "step", "steps must increase")
     poses = table[:, 2:2 + 3 * rakes].reshape(len(table), rakes, 3)
     pan = table[:, -1] if pan_name else None
-    return header, steps, table[:, 1], poses, pan
+    return header, steps, table[:, 1], poses, pan, _commands(path, rows, index["command"])
+
+
+def _commands(path, rows, column):
+    """The command of every data row; anything not in COMMANDS is an error at its line."""
+    commands = np.array([row.split(",", column + 1)[column] for row in rows])
+    bad = np.nonzero(~np.isin(commands, COMMANDS))[0]
+    if bad.size:
+        k = int(bad[0])
+        raise JudgeInputError(path, k + 2, "command", "expected one of %s, got '%s'" %
+                              (", ".join(COMMANDS), commands[k][:40]))
+    return commands
 
 
 def _numeric_table(path, rows, columns, names):
@@ -283,7 +299,7 @@ def read_run(folder, scenario_path):
     result_path = os.path.join(folder, "result.json")
     trace_path = os.path.join(folder, "trace.csv")
     result = read_result(result_path)
-    _, steps, times, poses, pan = read_trace(trace_path)
+    _, steps, times, poses, pan, commands = read_trace(trace_path)
     if poses.shape[1] != body.rakes:
         raise JudgeInputError(trace_path, 1, "x0..", "%d rakes, the scenario %s has %d" %
                               (poses.shape[1], scenario_path, body.rakes))
@@ -299,4 +315,5 @@ def read_run(folder, scenario_path):
                               "%r rad/s, the scenario %s has %r" %
                               (result["robot"]["turn_rate"], scenario_path, body.turn_rate))
     return Run(folder=folder, body=body, steps=steps, times=times, poses=poses,
-               initial=initial_pose(result["task"]["start"], body), pan=pan, result=result)
+               initial=initial_pose(result["task"]["start"], body), pan=pan, result=result,
+               commands=commands)

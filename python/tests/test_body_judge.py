@@ -419,6 +419,25 @@ def test_a_follower_moving_while_its_predecessor_stands_is_a_jump_for_both_model
         assert judge(folder, scenario)["violations"]["follower_jump"]["frames"] == 0, extra
 
 
+def test_jumps_and_backward_rolls_are_not_judged_across_the_rows_a_thinned_trace_skips(
+        tmp_path):
+    commands = ([("forward", 0.01)] * 30 + _turns(80) + [("forward", 0.01)] * 2 + _turns(80) +
+                [("forward", 0.01)] * 60)
+    frames = follow_the_leader_frames(commands)
+    keep = [k for k in range(len(frames)) if k % 2 == 1]   # --trace-stride 2: steps 1, 3, ...
+    folder, scenario = write_run(tmp_path / "thin", frames[keep], steps=keep)
+    result = judge(folder, scenario)
+    assert result["jump_steps_checked"] == 0
+    assert result["violations"]["follower_jump"]["frames"] == 0
+    backed = _backed(drive_straight(20))
+    keep = [k for k in range(len(backed)) if k % 2 == 0]   # steps 0, 2, ..., 20
+    folder, scenario = write_run(tmp_path / "thin-trailer", backed[keep], steps=keep,
+                                 scenario_extra=TRAILER)
+    result = judge(folder, scenario)
+    assert result["backward_steps_checked"] == 1   # the initial pose to step 0 only
+    assert result["clean"]
+
+
 def test_the_jump_limit_is_the_right_angle_corner_bound_with_its_margin():
     limit = body_judge.jump_limit(np.array([0.0, 0.01, HITCH, 0.1]), HITCH)
     assert limit[0] == body_judge.TOL_JUMP_M
@@ -532,7 +551,13 @@ def test_merge_joins_reports_and_counts_the_new_kinds_per_planner(tmp_path):
     bent = _turn_in_place(1.6)
     first = _traces_report(tmp_path, "a", {"000__s__mcsb__s1": (drive_straight(5), ""),
                                            "001__s__mcsb__s1": (bent, "")})
-    second = _traces_report(tmp_path, "b", {"002__s__bug2__s1": (slid, TRAILER)})
+    hairpin = follow_the_leader_frames([("forward", 0.01)] * 30 + _turns(80) +
+                                       [("forward", 0.01)] * 2 + _turns(80) +
+                                       [("forward", 0.01)] * 60)
+    second = _traces_report(tmp_path, "b", {"002__s__bug2__s1": (slid, TRAILER),
+                                            "003__s__csb__s1": (hairpin, ""),
+                                            "004__s__csb__s1": (_backed(drive_straight(20)),
+                                                                TRAILER)})
     joined = tmp_path / "joined.json"
     cli = subprocess.run([sys.executable, JUDGE, "--merge", str(first), str(second), "--out",
                           str(joined)], capture_output=True, text=True)
@@ -540,6 +565,9 @@ def test_merge_joins_reports_and_counts_the_new_kinds_per_planner(tmp_path):
     report = json.loads(joined.read_text())
     assert report["totals"]["mcsb"]["joint_limit"] == 1 and report["totals"]["mcsb"]["runs"] == 2
     assert report["totals"]["bug2"]["slip"] == 1
+    csb = report["totals"]["csb"]
+    assert (csb["runs"], csb["follower_jump"], csb["trailer_backward"]) == (2, 1, 1)
+    assert "follower_jump" in cli.stdout and "trailer_backward" in cli.stdout
     assert report["kinds_not_judged"] == {}
     assert "joint_limit" in cli.stdout and "slip" in cli.stdout and "not judged" not in cli.stdout
 
@@ -549,9 +577,10 @@ def test_merge_takes_reports_older_than_the_new_kinds_and_says_so(tmp_path):
     old = json.loads(path.read_text())
     for run in old["runs"]:   # as the judge wrote them before joint_limit, slip and issue 10
         for key in ("agrees_with_simulator", "simulator_self_collisions", "kinematics",
-                    "slip_steps_checked"):
+                    "slip_steps_checked", "jump_steps_checked", "backward_steps_checked"):
             del run[key]
-        del run["violations"]["joint_limit"], run["violations"]["slip"]
+        for kind in ("joint_limit", "slip", "follower_jump", "trailer_backward"):
+            del run["violations"][kind]
     path.write_text(json.dumps(old))
     joined = tmp_path / "joined.json"
     cli = subprocess.run([sys.executable, JUDGE, "--merge", str(path), "--out", str(joined)],
@@ -559,7 +588,9 @@ def test_merge_takes_reports_older_than_the_new_kinds_and_says_so(tmp_path):
     assert cli.returncode == 0, cli.stdout + cli.stderr
     assert "not judged: joint_limit in 1 runs" in cli.stdout
     assert "not judged: slip in 1 runs" in cli.stdout
-    assert json.loads(joined.read_text())["kinds_not_judged"] == {"joint_limit": 1, "slip": 1}
+    assert "not judged: follower_jump in 1 runs" in cli.stdout
+    assert json.loads(joined.read_text())["kinds_not_judged"] == {
+        "joint_limit": 1, "slip": 1, "follower_jump": 1, "trailer_backward": 1}
     # Something that is not a judge report at all fails clearly (exit 2), naming the file.
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"runs": [{"run": "x"}], "seconds": 1}))

@@ -84,10 +84,10 @@ SLIP_MARGIN = 5.0
 # follower reaches the corner and a follower placed on the path jumps across it (by
 # 2 L |cos theta| more). Measured on the canonical scenes x 4 planners x both kinematics
 # (614,000 follower-steps): under trailer no follower moved more than its predecessor; under
-# follow_the_leader the ordinary right-angle corners reach 0.97-1.008 of the bound, corners a
+# follow_the_leader the ordinary right-angle corners reach 0.94-1.008 of the bound, corners a
 # degree or two past 90 degrees 1.02-1.07, and the hairpin jumps 1.13-1.51 (movingai_random x
 # cpb, step 1169: rake 2 moves 0.0392 m from rake 1's 0.0100 m, and rakes 3-5 4-5.7 cm). So
-# the limit is JUMP_MARGIN times the right-angle bound: a jump of ~5 mm at D = 0.01 m. The
+# the limit is JUMP_MARGIN times the right-angle bound: a jump of ~4 mm at D = 0.01 m. The
 # bound does not use max_joint_angle: the path's corners are not the joints (two turns in
 # less than a hitch make one sharper corner), and 90 degrees is the largest continuous one.
 JUMP_MARGIN = 1.1

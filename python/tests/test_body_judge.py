@@ -702,14 +702,12 @@ def test_missing_files_and_columns_are_errors(tmp_path):
 # --- real runs of the CLI -----------------------------------------------------------------
 
 # A few canonical scenes x planners: after issue 10 (rigid hitch, reversing within the turn
-# rate, self-collision avoided) every one of them must be clean in every check, except the
-# follow_the_leader model's known defect: a follower placed at the first crossing of its
-# predecessor's circle with the head's path jumps across a hairpin of the path
-# (follower_jump; small_maze x csb: rake 1 moves 0.041 m at step 1302 while the head moves
-# 0.01 m, five steps up to 0.049 m). When the model is fixed, this test says so.
+# rate, self-collision avoided, no follower leaping across a hairpin of the head's path)
+# every one of them must be clean in every check. (small_maze x csb had follower_jump until
+# the leap rule: rake 1 moved 0.041 m at step 1302 while the head moved 0.01 m.)
 REAL_RUNS = [("open_field", "mcsb", set()), ("u_trap", "mcsb", set()),
              ("u_trap_inside", "mcsb", set()), ("long_wall", "bug2", set()),
-             ("enclosed_goal", "mcsb", set()), ("small_maze", "csb", {"follower_jump"}),
+             ("enclosed_goal", "mcsb", set()), ("small_maze", "csb", set()),
              ("static_field", "tangentbug", set())]
 
 

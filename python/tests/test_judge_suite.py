@@ -1,7 +1,6 @@
 """scripts/judge-suite.sh on suites/quick.yaml in two shards: every run benchmarked and
 judged, the shards' traces deleted, runs.csv merged, totals printed; and (issue 10) every run
-physically possible but for the follow_the_leader model's known follower jumps, so the
-script exits 0 unless a run has one."""
+physically possible, so the script exits 0."""
 import csv
 import json
 import os
@@ -11,10 +10,7 @@ from judge_helpers import CLI, SOURCE_DIR
 
 SCRIPT = os.path.join(SOURCE_DIR, "scripts", "judge-suite.sh")
 KINDS = ("self_overlap", "adjacent_overlap", "turn_rate", "pan_rate", "hitch", "sweep_overlap",
-         "joint_limit", "slip", "trailer_backward", "sim_disagrees")
-# The follow_the_leader model's known defect (docs/body-judge.md, "follower_jump"): a
-# follower jumps across a hairpin of the head's path. Counted, not required to be absent.
-KNOWN = "follower_jump"
+         "joint_limit", "slip", "follower_jump", "trailer_backward", "sim_disagrees")
 
 
 def test_judge_suite_benchmarks_and_judges_quick_in_shards(tmp_path):
@@ -26,7 +22,7 @@ def test_judge_suite_benchmarks_and_judges_quick_in_shards(tmp_path):
                           "--no-plots"],
                          capture_output=True, text=True, cwd=SOURCE_DIR,
                          env=dict(os.environ, TMPDIR=str(temp)))
-    assert run.returncode in (0, 1), run.stderr
+    assert run.returncode == 0, run.stderr
     assert os.listdir(temp) == []   # the shards' traces and scenario files are gone
     with open(out / "runs.csv") as f:
         rows = list(csv.DictReader(f))
@@ -37,9 +33,6 @@ def test_judge_suite_benchmarks_and_judges_quick_in_shards(tmp_path):
     assert sum(t["runs"] for t in report["totals"].values()) == len(judged)
     assert set(report["totals"]) == {r["planner"] for r in judged}
     assert "planner" in run.stdout and "judged %d runs" % len(judged) in run.stdout
-    # The body is a physical one in every run but for the known jumps: nothing else found,
-    # and the exit code 0 exactly when no run jumps either.
+    # The body is a physical one in every run: nothing found.
     found = {p: {k: t[k] for k in KINDS if t[k]} for p, t in report["totals"].items()}
     assert not any(found.values()), json.dumps(found)
-    jumped = sum(t[KNOWN] for t in report["totals"].values())
-    assert run.returncode == (1 if jumped else 0)

@@ -230,6 +230,20 @@ double LargestLeap(Chain chain, double distance, double step) {
   return worst;
 }
 
+// From one limit of a 90-degree joint to the other is a turn of pi, in turn-rate steps: the
+// heading then differs from where the turn began by pi, which wraps to -pi; it must not count
+// as no turn at all (pointbug on indoor-1-0 turned 0.022 rad past the limit so).
+TEST(ChainTest, AFullRangeTurnOfPiStopsAtTheLimit) {
+  Chain chain(SixRakes(), {{0.0, 0.0}, 0.0});
+  chain.Turn(kPi / 2.0);
+  double made = 0.0;
+  for (int k = 0; k < 80; ++k) made += chain.Turn(-0.05);
+  EXPECT_NEAR(made, -kPi, 1e-12);
+  EXPECT_NEAR(chain.JointAngle(0), -kPi / 2.0, 1e-12);
+  EXPECT_EQ(chain.AllowedTurn(-1), 0.0);
+  EXPECT_EQ(chain.Turn(-0.05), 0.0);
+}
+
 TEST(ChainTest, FollowerJointsLimitTurnsAfterACorner) {
   Chain chain(SixRakes(), {{0.0, 0.0}, 0.0});
   const double omega = chain.def().max_joint_angle;

@@ -154,7 +154,11 @@ double Chain::AllowedTurn(int sign) const {
     room.valid = true;
   }
   const double direction = sign >= 0 ? 1.0 : -1.0;
-  const double turned = direction * WrapAngle(head_heading_ - room.from_heading);
+  double turned = direction * WrapAngle(head_heading_ - room.from_heading);
+  // The head's heading stays within the joint range, which spans 2 omega < 2 pi, so the true
+  // turn lies in [room.turn - 2 omega, room.turn]; a full-range turn of pi (omega = 90
+  // degrees, from one limit to the other) wraps to -pi and must count as pi.
+  if (turned < room.turn - 2.0 * omega - kJointSlack) turned += 2.0 * kPi;
   return std::max(0.0, room.turn - turned);
 }
 

@@ -76,5 +76,29 @@ TEST(BeamWindowTest, TheCoarseWindowHoldsTheExactOne) {
   EXPECT_GT(picked, 100000);
 }
 
+// A heading any number of turns off (never wrapped) picks the same beams: before, only two
+// turns either way were tried, so five turns off a disc right ahead was missed.
+TEST(BeamWindowTest, AnyNumberOfTurnsOffPicksTheSameBeams) {
+  Rng rng(5);
+  const double increment = 2.0 * kPi / 359.0;
+  const auto window = [&](double rel, double half) {
+    std::vector<int> runs;
+    ForBeamsCovering(rel, half, increment, 359, [&](int first, int final_beam) {
+      runs.push_back(first);
+      runs.push_back(final_beam);
+    });
+    return runs;
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double rel = rng.Uniform(-kPi, kPi);
+    const double half = rng.Uniform(1e-4, 1.0);
+    const std::vector<int> wrapped = window(rel, half);
+    ASSERT_FALSE(wrapped.empty());
+    for (const int turns : {-7, -3, 3, 5, 40}) {
+      EXPECT_EQ(window(rel + turns * 2.0 * kPi, half), wrapped) << trial << " " << turns;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace centibug::internal

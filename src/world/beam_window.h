@@ -15,10 +15,13 @@ namespace centibug::internal {
 /// Calls visit(first, last) for each run of beam indices (within [0, last_beam]) whose angle
 /// can meet a disc seen `rel` [rad] from the fan's first beam, `half` [rad] to either side,
 /// beams `angle_increment` [rad] apart: one beam to spare on each side for the rounding of
-/// the beam angles, tried a turn either way since angles wrap.
+/// the beam angles, tried a turn either way since angles wrap. `rel` may be any number of
+/// turns off (a heading that was never wrapped): it is brought within half a turn first.
 template <class Visit>
 void ForBeamsCovering(double rel, double half, double angle_increment, int last_beam,
                       Visit&& visit) {
+  // Exact (std::remainder rounds nothing) and a no-op for |rel| <= pi, the usual case.
+  rel = std::remainder(rel, 2.0 * kPi);
   const double period = 2.0 * kPi / angle_increment;  // beams per full turn
   const double lo = (rel - half) / angle_increment;
   const double hi = (rel + half) / angle_increment;

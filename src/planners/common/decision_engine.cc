@@ -187,7 +187,7 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
   // Passive trailers cut corners: the followers' predicted sweep must be clear as well.
   if (state == SteerState::kMoving && problem_.chain.kinematics == Kinematics::kTrailer) {
     if (!moving.body_checked) {
-      if (!TrailerLegBlocked(observation, target)) {
+      if (!TrailerLegBlocked(observation, target, true)) {
         moving.body_checked = true;
       } else if (const std::optional<MotionCommand> wide = SwingWide(observation, moving)) {
         return wide;
@@ -232,9 +232,12 @@ bool DecisionEngine::SamePose(const Pose2& a, const Pose2& b) {
          std::abs(WrapAngle(a.heading - b.heading)) < 1e-3;
 }
 
-bool DecisionEngine::TrailerLegBlocked(const Observation& observation, Vec2 target) const {
+bool DecisionEngine::TrailerLegBlocked(const Observation& observation, Vec2 target,
+                                       bool as_steered) const {
   if (problem_.chain.kinematics != Kinematics::kTrailer) return false;
-  return TrailerSweepBlocked(observation, problem_, Known(), target, clearance());
+  std::optional<TrailerCreep> creep;
+  if (as_steered) creep = TrailerCreep{steer_.nudge, steer_.angle_tolerance, creep_limit_};
+  return TrailerSweepBlocked(observation, problem_, Known(), target, clearance(), creep);
 }
 
 // One step (or `distance`, if shorter) straight on along the head's heading.

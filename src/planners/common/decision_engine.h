@@ -182,8 +182,11 @@ class DecisionEngine : public Planner {
   std::optional<MotionCommand> Handle(const Observation& observation, Moving& moving);
   std::optional<MotionCommand> SwingWide(const Observation& observation, Moving& moving) const;
   /// Trailers: turning to face `target` and driving toward it would drag a follower into
-  /// something known (TrailerSweepBlocked); always false under follow_the_leader.
-  bool TrailerLegBlocked(const Observation& observation, Vec2 target) const;
+  /// something known (TrailerSweepBlocked); always false under follow_the_leader. With
+  /// `as_steered`, a turn the joint limit cuts short is also predicted as SteerTo drives it
+  /// (creep and turn), and the leg is blocked only if both predictions are.
+  bool TrailerLegBlocked(const Observation& observation, Vec2 target,
+                         bool as_steered = false) const;
   /// Trailers: one step straight on (at most `distance` [m]) would.
   bool TrailerStepBlocked(const Observation& observation, double distance) const;
   std::optional<MotionCommand> Handle(const Observation& observation, Choosing&);

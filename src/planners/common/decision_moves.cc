@@ -5,6 +5,7 @@
 
 #include "centibug/robot.h"
 #include "planners/common/scan_features.h"
+#include "planners/common/trailer_sweep.h"
 
 namespace centibug::planners {
 
@@ -28,7 +29,9 @@ SteerParams ChainSteerParams(const Problem& problem, double radius) {
 }
 
 double CreepLimit(const Problem& problem, const SteerParams& steer) {
-  return std::max(ChainLength(problem.chain), 4.0 * steer.nudge);
+  const double limit = std::max(ChainLength(problem.chain), 4.0 * steer.nudge);
+  if (problem.chain.kinematics != Kinematics::kTrailer) return limit;
+  return std::max(limit, TrailerTurnRoundCreep(problem.chain, steer.nudge));
 }
 
 bool HeadAtGoal(const Observation& observation, const Problem& problem, PlannerOverlay* overlay) {

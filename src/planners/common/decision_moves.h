@@ -23,7 +23,9 @@ void ScanHits(const Scan& scan, std::vector<Vec2>* points);
 SteerParams ChainSteerParams(const Problem& problem, double radius);
 
 /// [m] the creep toward one target after which it is given up: the chain's length (at least
-/// four nudges), since a target too close to turn onto would be circled for ever.
+/// four nudges), since a target too close to turn onto would be circled for ever. Passive
+/// trailers turn round more widely: at least the creep their tightest turn round by pi
+/// needs (TrailerTurnRoundCreep).
 double CreepLimit(const Problem& problem, const SteerParams& steer);
 
 /// Sets overlay->d_min to the head's distance from the goal [m]; whether it is within the

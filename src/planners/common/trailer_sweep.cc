@@ -48,26 +48,92 @@ double TrailerCornerCut(const ChainDef& chain) {
   return worst;
 }
 
-bool TrailerSweepBlocked(const Observation& observation, const Problem& problem,
-                         const KnownPoints& known, Vec2 target, double radius) {
-  if (problem.chain.rakes < 2 || observation.rakes.size() < 2) return false;
-  Chain train(problem.chain, observation.rakes);
-  const Pose2 head = train.Head();
-  train.Turn(WrapAngle(AngleOf(target - head.position) - head.heading));
-  const double horizon =
-      std::min(Distance(head.position, target), TrailerSettleDistance(problem.chain));
-  std::vector<Pose2> before = train.RakePoses();
-  for (double driven = 0.0; driven < horizon;) {
-    const double chunk = std::min(kCheckEvery, horizon - driven);
-    train.Forward(chunk);
+double TrailerTurnRoundCreep(const ChainDef& chain, double nudge) {
+  if (chain.rakes < 2 || !(nudge > 0.0)) return 0.0;
+  ChainDef def = chain;
+  def.kinematics = Kinematics::kTrailer;
+  Chain train(def, Pose2{{0.0, 0.0}, 0.0});
+  double turned = 0.0;
+  double crept = 0.0;
+  constexpr double kDone = 1e-9;  // [rad]
+  // Each creep lets the head turn further (the spread shrinks as the followers line up), so
+  // this ends; the bound is a guard only.
+  while (kPi - turned > kDone && crept < 100.0 * ChainLength(def)) {
+    const double turn = train.Turn(kPi - turned);
+    turned += turn;
+    if (turn <= kDone) {
+      train.Forward(nudge);
+      crept += nudge;
+    }
+  }
+  return crept;
+}
+
+namespace {
+
+// Whether driving `train` straight on by `distance` [m] brings a follower (and, with
+// `with_head`, the head) within `radius` of a known point, CorridorBlocked per rake every
+// kCheckEvery of the drive.
+bool DriveBlocked(Chain* train, const KnownPoints& known, double distance, double radius,
+                  bool with_head) {
+  std::vector<Pose2> before = train->RakePoses();
+  const std::size_t first = with_head ? 0 : 1;
+  for (double driven = 0.0; driven < distance;) {
+    const double chunk = std::min(kCheckEvery, distance - driven);
+    train->Forward(chunk);
     driven += chunk;
-    const std::vector<Pose2> after = train.RakePoses();
-    for (std::size_t i = 1; i < after.size(); ++i) {
+    const std::vector<Pose2> after = train->RakePoses();
+    for (std::size_t i = first; i < after.size(); ++i) {
       if (CorridorBlocked(known, before[i].position, after[i].position, radius)) return true;
     }
     before = after;
   }
   return false;
+}
+
+// The leg as SteerTo drives it when the joint limit cuts the turn short: turn as far as the
+// limit lets, creep one nudge, turn again, ... until the head faces the target (more than
+// `creep.limit` of creep in all gives the target up, as the engine does), then the straight
+// drive. The head leaves its straight corridor while it creeps, so its sweep is checked too.
+bool CreepTurnBlocked(Chain train, const KnownPoints& known, Vec2 target, double radius,
+                      const TrailerCreep& creep, double horizon) {
+  double crept = 0.0;
+  for (;;) {
+    const Pose2 head = train.Head();
+    const double turn = WrapAngle(AngleOf(target - head.position) - head.heading);
+    if (std::abs(turn) <= creep.facing) break;
+    if (train.AllowedTurn(turn > 0.0 ? 1 : -1) > creep.facing) {
+      train.Turn(turn);
+      continue;
+    }
+    const double step = std::min(creep.nudge, Distance(head.position, target));
+    crept += step;
+    if (!(step > 0.0) || crept > creep.limit) return true;
+    if (DriveBlocked(&train, known, step, radius, true)) return true;
+  }
+  const double rest = std::min(Distance(train.Head().position, target), horizon);
+  return DriveBlocked(&train, known, rest, radius, false);
+}
+
+}  // namespace
+
+bool TrailerSweepBlocked(const Observation& observation, const Problem& problem,
+                         const KnownPoints& known, Vec2 target, double radius,
+                         const std::optional<TrailerCreep>& creep) {
+  if (problem.chain.rakes < 2 || observation.rakes.size() < 2) return false;
+  Chain train(problem.chain, observation.rakes);
+  const Chain start = train;
+  const Pose2 head = train.Head();
+  const double wanted = WrapAngle(AngleOf(target - head.position) - head.heading);
+  const double turned = train.Turn(wanted);
+  const double settle = TrailerSettleDistance(problem.chain);
+  const double horizon = std::min(Distance(head.position, target), settle);
+  if (!DriveBlocked(&train, known, horizon, radius, false)) return false;
+  // That turn was cut short by the joint limit: the creep and turn the head will actually
+  // make may still be clear where the straight drive on is not (turning round in a tight
+  // space, where the cut-short heading points at a wall).
+  if (!creep || std::abs(turned) >= std::abs(wanted)) return true;
+  return CreepTurnBlocked(start, known, target, radius, *creep, settle);
 }
 
 }  // namespace centibug::planners

@@ -2,6 +2,8 @@
 // leave the head's path and cut corners, so the head's corridor (M5) no longer covers them.
 #pragma once
 
+#include <optional>
+
 #include "centibug/planner.h"
 #include "planners/common/corridor.h"
 
@@ -18,16 +20,32 @@ double TrailerSettleDistance(const ChainDef& chain);
 /// Worked out with the robot's own model (Chain, trailer kinematics); 0 for one rake.
 double TrailerCornerCut(const ChainDef& chain);
 
+/// [m] The creep (forward nudges of `nudge` between turns, as SteerTo makes them) a
+/// straight train needs to turn its head round by pi within the heading-spread rule: the
+/// tightest turn round a train of passive trailers can make (0.55 m for the default chain,
+/// against a chain length of 0.325 m). Worked out with the robot's own model.
+double TrailerTurnRoundCreep(const ChainDef& chain, double nudge);
+
+/// How the engine creeps to ease the joint limit (SteerParams::nudge and angle_tolerance,
+/// and the creep after which it gives a target up).
+struct TrailerCreep {
+  double nudge = 0.0;    ///< [m]
+  double facing = 0.0;   ///< [rad]
+  double limit = 0.0;    ///< [m]
+};
+
 /// Whether the train at the observed poses, its head turned in place toward `target` (as
 /// far as the joint limit lets it) and then driven straight on toward it, up to the target or
 /// TrailerSettleDistance, brings any follower's circle of `radius` closer to a known point
 /// than it already is and within `radius` (CorridorBlocked per follower, every 2 cm of the
 /// head's drive). A turn the joint limit cuts short is predicted as that shorter turn and a
-/// straight drive: SteerTo creeps and turns again instead, which keeps the train further
-/// inside the turn, so the prediction errs toward the open side (measured in
-/// docs/robot.md). The prediction uses the robot's own model (Chain with trailer kinematics)
-/// from its own poses: sensor-based.
+/// straight drive, which errs toward the open side; when that is blocked and `creep` is
+/// given, the leg is predicted once more as the engine drives it (creep, turn, ... until
+/// facing the target, head included, then straight on), and is blocked only if that is too.
+/// The prediction uses the robot's own model (Chain with trailer kinematics) from its own
+/// poses: sensor-based.
 bool TrailerSweepBlocked(const Observation& observation, const Problem& problem,
-                         const KnownPoints& known, Vec2 target, double radius);
+                         const KnownPoints& known, Vec2 target, double radius,
+                         const std::optional<TrailerCreep>& creep = std::nullopt);
 
 }  // namespace centibug::planners

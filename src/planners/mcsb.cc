@@ -63,9 +63,12 @@ double McsbPlanner::ResetRules(const Problem& problem) {
   // range jump must exceed 5 sqrt(2) sigma to mean an edge. No noise: the paper's values.
   const double sigma = problem.sensor.noise_stddev;
   margin_ = params_.margin + kNoiseSigmas * sigma;
-  // Passive trailers cut corners: sub-goals keep that much more room, so that the head
-  // rounds an obstacle wide enough for its tail.
-  if (problem.chain.kinematics == Kinematics::kTrailer) margin_ += TrailerCornerCut(problem.chain);
+  // Passive trailers cut corners: sub-goals round static obstacles that much wider, so that
+  // the head leaves room for its tail. (Not the virtual obstacles of moving ones: such a disc
+  // is where an obstacle would be at one time, not a corner the tail cuts later; the leg's
+  // own check, eq 10-13 over the chain's length, guards the train against it.)
+  corner_cut_ = problem.chain.kinematics == Kinematics::kTrailer ? TrailerCornerCut(problem.chain)
+                                                                 : 0.0;
   features_ = params_.features;
   features_.delta_d_min = std::max(features_.delta_d_min, kEdgeSigmas * std::sqrt(2.0) * sigma);
   proof_allowance_ = kNoiseSigmas * sigma;
@@ -227,7 +230,7 @@ void McsbPlanner::Collect(const Observation& observation) {
     shown.open_points.push_back(open_point.point);
     // The obstacle's true edge may reach up to one beam spacing past the last return.
     const double offset_radius =
-        radius_ + margin_ + open_point.range * scan.angle_increment;
+        radius_ + margin_ + corner_cut_ + open_point.range * scan.angle_increment;
     const std::optional<Vec2> q = SubGoalOf(open_point, sensor, offset_radius);
     if (!q) continue;
     shown.sub_goals.push_back(*q);
@@ -293,7 +296,8 @@ void McsbPlanner::AddEscapeSubGoals(const Observation& observation, std::size_t 
     const Vec2 to_head = head - obstacle.extent.center;
     if (Dot(to_head, along) <= 0.0) continue;  // already past the head
     const double lateral = Cross(along, to_head);
-    const double clearance = obstacle.extent.radius + radius_ + margin_;
+    // The tail of a passive train lags behind a side-step: it keeps the corner cut too.
+    const double clearance = obstacle.extent.radius + radius_ + margin_ + corner_cut_;
     if (std::abs(lateral) >= clearance) continue;
     for (const double side : {1.0, -1.0}) {
       const Vec2 q = head + Perp(along) * (side * clearance - lateral);

@@ -113,6 +113,7 @@ class McsbPlanner : public DecisionEngine {
   McsbParams params_;
   double radius_ = 0.0;
   double margin_ = 0.0;     ///< [m] params_.margin plus the range-noise allowance
+  double corner_cut_ = 0.0;  ///< [m] trailers: TrailerCornerCut, kept round static obstacles
   FeatureParams features_;  ///< params_.features with delta_d_min raised above the noise
   double proof_allowance_ = 0.0;  ///< [m] range noise the enclosure proof allows for
   Aabb known_box_;                ///< bounding box of S_obs (valid when memory_ is not empty)

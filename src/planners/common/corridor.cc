@@ -1,6 +1,8 @@
 #include "planners/common/corridor.h"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "planners/common/scan_features.h"
 
@@ -8,14 +10,21 @@ namespace centibug::planners {
 
 namespace {
 
-bool BlocksMove(Vec2 p, Vec2 from, Vec2 to, double radius) {
+// The squared least distance of the move from p, or nothing when the move does not bring
+// the circle within `radius` of p and nearer to it than at the start.
+std::optional<double> BlockingApproach2(Vec2 p, Vec2 from, Vec2 to, double radius) {
   const Vec2 d = to - from;
   const double len2 = NormSquared(d);
   const double t = len2 > 0.0 ? std::clamp(Dot(p - from, d) / len2, 0.0, 1.0) : 0.0;
   // Closest approach at the start: the move leads away from p (or passes it no nearer).
-  if (t <= 0.0) return false;
+  if (t <= 0.0) return std::nullopt;
   const double closest2 = NormSquared(from + d * t - p);
-  return closest2 < radius * radius && closest2 < NormSquared(from - p);
+  if (closest2 < radius * radius && closest2 < NormSquared(from - p)) return closest2;
+  return std::nullopt;
+}
+
+bool BlocksMove(Vec2 p, Vec2 from, Vec2 to, double radius) {
+  return BlockingApproach2(p, from, to, radius).has_value();
 }
 
 template <typename Test>
@@ -40,6 +49,16 @@ bool CorridorBlocked(const KnownPoints& known, Vec2 from, Vec2 to, double radius
   const Aabb box{{std::min(from.x, to.x) - radius, std::min(from.y, to.y) - radius},
                  {std::max(from.x, to.x) + radius, std::max(from.y, to.y) + radius}};
   return AnyKnown(known, box, [&](Vec2 p) { return BlocksMove(p, from, to, radius); });
+}
+
+bool CorridorBlockedUnless(const KnownPoints& known, Vec2 from, Vec2 to, double radius,
+                           const std::function<bool(Vec2, double)>& tolerated) {
+  const Aabb box{{std::min(from.x, to.x) - radius, std::min(from.y, to.y) - radius},
+                 {std::max(from.x, to.x) + radius, std::max(from.y, to.y) + radius}};
+  return AnyKnown(known, box, [&](Vec2 p) {
+    const std::optional<double> closest2 = BlockingApproach2(p, from, to, radius);
+    return closest2 && !tolerated(p, std::sqrt(*closest2));
+  });
 }
 
 bool CircleBlocked(const KnownPoints& known, Vec2 center, double radius) {

@@ -2,6 +2,7 @@
 // a straight move, or the circle at a point, free of every obstacle point the robot knows?
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "centibug/geometry.h"
@@ -26,6 +27,11 @@ struct KnownPoints {
 /// `radius` to a known point. A point the circle is already too close to blocks only if the
 /// move brings the circle nearer to it (so the robot may always back away from contact).
 bool CorridorBlocked(const KnownPoints& known, Vec2 from, Vec2 to, double radius);
+
+/// CorridorBlocked, except that a point does not block when `tolerated(p, closest)` holds,
+/// `closest` being the circle's least distance to p over the move [m].
+bool CorridorBlockedUnless(const KnownPoints& known, Vec2 from, Vec2 to, double radius,
+                           const std::function<bool(Vec2, double)>& tolerated);
 
 /// Whether a circle at `center` is closer than `radius` to any known point.
 bool CircleBlocked(const KnownPoints& known, Vec2 center, double radius);

@@ -51,6 +51,7 @@ void DecisionEngine::Reset(const Problem& problem) {
   faced_at_.reset();
   goal_blocked_at_.reset();
   jackknifed_.reset();
+  head_track_.clear();
   mode_ = Deciding{};
   overlay_ = PlannerOverlay{};
   decisions_ = 0;
@@ -74,6 +75,7 @@ Decision DecisionEngine::Step(const Observation& raw) {
     return FinalDecision();
   }
   const Vec2 head = observation.rakes.front().position;
+  if (problem_.chain.kinematics == Kinematics::kTrailer) RecordHeadTrack(head);
   if (!still_at_ || Distance(*still_at_, head) > kStillRadius) {
     still_at_ = head;
     still_since_ = observation.time;
@@ -237,7 +239,23 @@ bool DecisionEngine::TrailerLegBlocked(const Observation& observation, Vec2 targ
   if (problem_.chain.kinematics != Kinematics::kTrailer) return false;
   std::optional<TrailerCreep> creep;
   if (as_steered) creep = TrailerCreep{steer_.nudge, steer_.angle_tolerance, creep_limit_};
-  return TrailerSweepBlocked(observation, problem_, Known(), target, clearance(), creep);
+  return TrailerSweepBlocked(observation, problem_, Known(), target, clearance(), creep,
+                             &head_track_);
+}
+
+void DecisionEngine::RecordHeadTrack(Vec2 head) {
+  // Far enough back to cover every follower, and the corner its tail is still cutting.
+  constexpr double kHeadTrackLengths = 2.0;
+  if (!head_track_.empty() && head_track_.back() == head) return;
+  head_track_.push_back(head);
+  double length = 0.0;
+  std::size_t keep = head_track_.size() - 1;
+  const double limit = kHeadTrackLengths * ChainLength(problem_.chain);
+  while (keep > 0 && length < limit) {
+    length += Distance(head_track_[keep - 1], head_track_[keep]);
+    --keep;
+  }
+  head_track_.erase(head_track_.begin(), head_track_.begin() + static_cast<std::ptrdiff_t>(keep));
 }
 
 // One step (or `distance`, if shorter) straight on along the head's heading.
@@ -245,7 +263,8 @@ bool DecisionEngine::TrailerStepBlocked(const Observation& observation, double d
   const Pose2& head = observation.rakes.front();
   const double step = std::min(distance, problem_.chain.speed * problem_.dt);
   return TrailerSweepBlocked(observation, problem_, Known(),
-                             head.position + UnitFromAngle(head.heading) * step, clearance());
+                             head.position + UnitFromAngle(head.heading) * step, clearance(),
+                             std::nullopt, &head_track_);
 }
 
 // A truck driver's wide turn: while turning toward the target now would bring a trailer

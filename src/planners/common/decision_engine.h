@@ -187,6 +187,9 @@ class DecisionEngine : public Planner {
   /// (creep and turn), and the leg is blocked only if both predictions are.
   bool TrailerLegBlocked(const Observation& observation, Vec2 target,
                          bool as_steered = false) const;
+  /// Trailers: keeps head_track_, the head's observed positions over the last
+  /// kHeadTrackLengths chain lengths of its travel.
+  void RecordHeadTrack(Vec2 head);
   /// Trailers: one step straight on (at most `distance` [m]) would.
   bool TrailerStepBlocked(const Observation& observation, double distance) const;
   std::optional<MotionCommand> Handle(const Observation& observation, Choosing&);
@@ -211,6 +214,7 @@ class DecisionEngine : public Planner {
     int times = 0;
   };
   std::optional<Jackknife> jackknifed_;
+  std::vector<Vec2> head_track_;  ///< trailers: where the head has been lately, oldest first
   static bool SamePose(const Pose2& a, const Pose2& b);
   Mode mode_;
   PlannerOverlay overlay_;

@@ -71,20 +71,56 @@ double TrailerTurnRoundCreep(const ChainDef& chain, double nudge) {
 
 namespace {
 
+// Where the head has been (observed, then predicted), oldest first. The followers may come as
+// near to a known point as the head came (the premise of follow-the-leader): such a point,
+// passed by the head moving away from it, blocks a follower only where it would come nearer.
+class HeadTrack {
+ public:
+  explicit HeadTrack(const std::vector<Vec2>* observed) {
+    if (observed != nullptr) points_ = *observed;
+  }
+  bool enabled() const { return !points_.empty(); }
+  void Add(Vec2 head) { points_.push_back(head); }
+  double DistanceTo(Vec2 p) const {
+    double best2 = NormSquared(points_.front() - p);
+    for (std::size_t i = 1; i < points_.size(); ++i) {
+      const Vec2 a = points_[i - 1];
+      const Vec2 d = points_[i] - a;
+      const double len2 = NormSquared(d);
+      const double t = len2 > 0.0 ? std::clamp(Dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+      best2 = std::min(best2, NormSquared(a + d * t - p));
+    }
+    return std::sqrt(best2);
+  }
+
+ private:
+  std::vector<Vec2> points_;
+};
+
 // Whether driving `train` straight on by `distance` [m] brings a follower (and, with
-// `with_head`, the head) within `radius` of a known point, CorridorBlocked per rake every
-// kCheckEvery of the drive.
+// `with_head`, the head) within `radius` of a known point, per rake every kCheckEvery of the
+// drive (CorridorBlocked; a follower no nearer than the head came is tolerated).
 bool DriveBlocked(Chain* train, const KnownPoints& known, double distance, double radius,
-                  bool with_head) {
+                  bool with_head, HeadTrack* track) {
+  constexpr double kNoNearer = 1e-9;  // [m] rounding allowance
   std::vector<Pose2> before = train->RakePoses();
-  const std::size_t first = with_head ? 0 : 1;
+  const auto follower_blocked = [&](Vec2 from, Vec2 to) {
+    if (!track->enabled()) return CorridorBlocked(known, from, to, radius);
+    return CorridorBlockedUnless(known, from, to, radius, [&](Vec2 p, double closest) {
+      return closest >= track->DistanceTo(p) - kNoNearer;
+    });
+  };
   for (double driven = 0.0; driven < distance;) {
     const double chunk = std::min(kCheckEvery, distance - driven);
     train->Forward(chunk);
     driven += chunk;
     const std::vector<Pose2> after = train->RakePoses();
-    for (std::size_t i = first; i < after.size(); ++i) {
-      if (CorridorBlocked(known, before[i].position, after[i].position, radius)) return true;
+    if (with_head && CorridorBlocked(known, before[0].position, after[0].position, radius)) {
+      return true;
+    }
+    if (track->enabled()) track->Add(after[0].position);
+    for (std::size_t i = 1; i < after.size(); ++i) {
+      if (follower_blocked(before[i].position, after[i].position)) return true;
     }
     before = after;
   }
@@ -96,7 +132,7 @@ bool DriveBlocked(Chain* train, const KnownPoints& known, double distance, doubl
 // `creep.limit` of creep in all gives the target up, as the engine does), then the straight
 // drive. The head leaves its straight corridor while it creeps, so its sweep is checked too.
 bool CreepTurnBlocked(Chain train, const KnownPoints& known, Vec2 target, double radius,
-                      const TrailerCreep& creep, double horizon) {
+                      const TrailerCreep& creep, double horizon, HeadTrack track) {
   double crept = 0.0;
   for (;;) {
     const Pose2 head = train.Head();
@@ -109,17 +145,18 @@ bool CreepTurnBlocked(Chain train, const KnownPoints& known, Vec2 target, double
     const double step = std::min(creep.nudge, Distance(head.position, target));
     crept += step;
     if (!(step > 0.0) || crept > creep.limit) return true;
-    if (DriveBlocked(&train, known, step, radius, true)) return true;
+    if (DriveBlocked(&train, known, step, radius, true, &track)) return true;
   }
   const double rest = std::min(Distance(train.Head().position, target), horizon);
-  return DriveBlocked(&train, known, rest, radius, false);
+  return DriveBlocked(&train, known, rest, radius, false, &track);
 }
 
 }  // namespace
 
 bool TrailerSweepBlocked(const Observation& observation, const Problem& problem,
                          const KnownPoints& known, Vec2 target, double radius,
-                         const std::optional<TrailerCreep>& creep) {
+                         const std::optional<TrailerCreep>& creep,
+                         const std::vector<Vec2>* head_track) {
   if (problem.chain.rakes < 2 || observation.rakes.size() < 2) return false;
   Chain train(problem.chain, observation.rakes);
   const Chain start = train;
@@ -128,12 +165,14 @@ bool TrailerSweepBlocked(const Observation& observation, const Problem& problem,
   const double turned = train.Turn(wanted);
   const double settle = TrailerSettleDistance(problem.chain);
   const double horizon = std::min(Distance(head.position, target), settle);
-  if (!DriveBlocked(&train, known, horizon, radius, false)) return false;
+  const HeadTrack track(head_track);
+  HeadTrack straight = track;
+  if (!DriveBlocked(&train, known, horizon, radius, false, &straight)) return false;
   // That turn was cut short by the joint limit: the creep and turn the head will actually
   // make may still be clear where the straight drive on is not (turning round in a tight
   // space, where the cut-short heading points at a wall).
   if (!creep || std::abs(turned) >= std::abs(wanted)) return true;
-  return CreepTurnBlocked(start, known, target, radius, *creep, settle);
+  return CreepTurnBlocked(start, known, target, radius, *creep, settle, track);
 }
 
 }  // namespace centibug::planners

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "centibug/planner.h"
 #include "planners/common/corridor.h"
@@ -42,10 +43,14 @@ struct TrailerCreep {
 /// straight drive, which errs toward the open side; when that is blocked and `creep` is
 /// given, the leg is predicted once more as the engine drives it (creep, turn, ... until
 /// facing the target, head included, then straight on), and is blocked only if that is too.
-/// The prediction uses the robot's own model (Chain with trailer kinematics) from its own
-/// poses: sensor-based.
+/// With `head_track` (where the head has been lately, oldest first, from its own observed
+/// poses), a follower may come as near to a point as the head came on that track or the
+/// predicted one (the premise of follow-the-leader, where the head's checks cover the body):
+/// only cutting nearer than the head blocks. The prediction uses the robot's own model
+/// (Chain with trailer kinematics) from its own poses: sensor-based.
 bool TrailerSweepBlocked(const Observation& observation, const Problem& problem,
                          const KnownPoints& known, Vec2 target, double radius,
-                         const std::optional<TrailerCreep>& creep = std::nullopt);
+                         const std::optional<TrailerCreep>& creep = std::nullopt,
+                         const std::vector<Vec2>* head_track = nullptr);
 
 }  // namespace centibug::planners

@@ -149,6 +149,18 @@ void McsbPlanner::Perceive(const Observation& observation) {
   } else if (params_.use_memory) {
     for (const Vec2& p : scan_points_) Remember(p);
   }
+  if (params_.use_memory && problem().chain.kinematics == Kinematics::kTrailer) {
+    ForgetUnderBody(observation);
+  }
+}
+
+// Nothing static lies under the robot's own body: a remembered point there is the trail of a
+// moving obstacle taken for a still one. Ahead, the scan sees through such points (stale);
+// the trailers' checks look beside and behind the head too, where it cannot.
+void McsbPlanner::ForgetUnderBody(const Observation& observation) {
+  const RakeDef& rake = problem().chain.rake;
+  const double inside = 0.5 * std::min(RakeLength(rake), rake.width);  // the inscribed disc
+  for (const Pose2& pose : observation.rakes) memory_.EraseWithin(pose.position, inside);
 }
 
 void McsbPlanner::Remember(Vec2 p) {

@@ -93,6 +93,7 @@ class McsbPlanner : public DecisionEngine {
   std::optional<std::string> ProveUnreachable(const Observation& observation) override;
 
   /// Stores a static point in S_obs and grows known_box_.
+  void ForgetUnderBody(const Observation& observation);
   void Remember(Vec2 p);
   void AddEscapeSubGoals(const Observation& observation, std::size_t waypoint);
   std::optional<std::size_t> BestCandidate(const Observation& observation,

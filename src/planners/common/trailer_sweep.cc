@@ -72,8 +72,9 @@ double TrailerTurnRoundCreep(const ChainDef& chain, double nudge) {
 namespace {
 
 // Where the head has been (observed, then predicted), oldest first. The followers may come as
-// near to a known point as the head came (the premise of follow-the-leader): such a point,
-// passed by the head moving away from it, blocks a follower only where it would come nearer.
+// near to a remembered point as the head came (the premise of follow-the-leader): such a
+// point, passed by the head moving away from it, blocks a follower only where it would come
+// nearer.
 class HeadTrack {
  public:
   explicit HeadTrack(const std::vector<Vec2>* observed) {
@@ -99,16 +100,22 @@ class HeadTrack {
 
 // Whether driving `train` straight on by `distance` [m] brings a follower (and, with
 // `with_head`, the head) within `radius` of a known point, per rake every kCheckEvery of the
-// drive (CorridorBlocked; a follower no nearer than the head came is tolerated).
+// drive (CorridorBlocked; a follower no nearer to a remembered point than the head came is
+// tolerated).
 bool DriveBlocked(Chain* train, const KnownPoints& known, double distance, double radius,
                   bool with_head, HeadTrack* track) {
   constexpr double kNoNearer = 1e-9;  // [m] rounding allowance
   std::vector<Pose2> before = train->RakePoses();
+  // Only remembered (static) points: what the scan sees now may have moved in since the
+  // head passed.
+  const KnownPoints seen_now{known.scan_points, nullptr, nullptr};
+  const KnownPoints remembered{nullptr, known.memory, known.current};
   const auto follower_blocked = [&](Vec2 from, Vec2 to) {
     if (!track->enabled()) return CorridorBlocked(known, from, to, radius);
-    return CorridorBlockedUnless(known, from, to, radius, [&](Vec2 p, double closest) {
-      return closest >= track->DistanceTo(p) - kNoNearer;
-    });
+    return CorridorBlocked(seen_now, from, to, radius) ||
+           CorridorBlockedUnless(remembered, from, to, radius, [&](Vec2 p, double closest) {
+             return closest >= track->DistanceTo(p) - kNoNearer;
+           });
   };
   for (double driven = 0.0; driven < distance;) {
     const double chunk = std::min(kCheckEvery, distance - driven);

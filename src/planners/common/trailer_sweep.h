@@ -44,9 +44,10 @@ struct TrailerCreep {
 /// given, the leg is predicted once more as the engine drives it (creep, turn, ... until
 /// facing the target, head included, then straight on), and is blocked only if that is too.
 /// With `head_track` (where the head has been lately, oldest first, from its own observed
-/// poses), a follower may come as near to a point as the head came on that track or the
-/// predicted one (the premise of follow-the-leader, where the head's checks cover the body):
-/// only cutting nearer than the head blocks. The prediction uses the robot's own model
+/// poses), a follower may come as near to a remembered point as the head came on that track
+/// or the predicted one (the premise of follow-the-leader, where the head's checks cover the
+/// body): only cutting nearer than the head blocks. This scan's returns always block: what is
+/// seen now may have moved in since the head passed. The prediction uses the robot's own model
 /// (Chain with trailer kinematics) from its own poses: sensor-based.
 bool TrailerSweepBlocked(const Observation& observation, const Problem& problem,
                          const KnownPoints& known, Vec2 target, double radius,

@@ -1,8 +1,8 @@
 // What the decision engine and MCSB do for a train of passive trailers (robot.kinematics
 // trailer; docs/robot.md "Trailer kinematics"): the creep a turn round needs, the leg
-// predicted as the head creeps and turns, a follower allowed as near as the head came, and
-// whole runs that used to fail (turning round inside the U, a side-step from a head-on box, a
-// crossing box's trail left in memory).
+// predicted as the head creeps and turns, a follower allowed as near to a remembered point as
+// the head came, and whole runs that used to fail (turning round inside the U, a side-step
+// from a head-on box, a crossing box's trail left in memory).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -13,6 +13,7 @@
 #include "centibug/scenario.h"
 #include "centibug/simulator.h"
 #include "planners/common/decision_moves.h"
+#include "planners/common/point_memory.h"
 #include "planners/common/trailer_sweep.h"
 #include "robot/trailer.h"
 
@@ -91,24 +92,32 @@ TEST(TrailerSweep, ACutShortTurnIsAlsoPredictedAsTheHeadCreepsAndTurns) {
   EXPECT_TRUE(TrailerSweepBlocked(observation, problem, known, sub_goal, r, short_creep));
 }
 
-// A straight train driving on along a line its head has driven: a point 0.035 m beside that
-// line is within r of every follower's track, and each comes nearer to it as it passes. The
-// head passed it as near, so with the head's track it does not block; nor does it block a
-// train whose head has not been there when the point is farther than r from the followers.
-TEST(TrailerSweep, AFollowerMayComeAsNearAsTheHeadCame) {
+// A straight train driving on along a line its head has driven: a remembered point 0.035 m
+// beside that line is within r of every follower's track, and each comes nearer to it as it
+// passes. The head passed it as near, so with the head's track it does not block; it does
+// when the head passed farther away, and when it is a return of this scan (which may be a
+// moving obstacle that has come in since the head passed).
+TEST(TrailerSweep, AFollowerMayComeAsNearToARememberedPointAsTheHeadCame) {
   const Problem problem = TrailerProblem();
   const double r = VirtualRadius(problem.chain.rake);
-  const std::vector<Vec2> point{{-0.03, 0.035}};
-  const KnownPoints known{&point, nullptr, nullptr};
+  const Vec2 point{-0.03, 0.035};
+  PointMemory memory;
+  memory.Insert(point);
+  const KnownPoints remembered{nullptr, &memory, nullptr};
   const Observation observation = StraightTrain(problem.chain, {0.0, 0.0}, 0.0);
   const Vec2 ahead{0.1, 0.0};
   std::vector<Vec2> track;
   for (int i = 0; i <= 50; ++i) track.push_back({-0.5 + 0.01 * i, 0.0});
-  EXPECT_TRUE(TrailerSweepBlocked(observation, problem, known, ahead, r));
-  EXPECT_FALSE(TrailerSweepBlocked(observation, problem, known, ahead, r, std::nullopt, &track));
+  EXPECT_TRUE(TrailerSweepBlocked(observation, problem, remembered, ahead, r));
+  EXPECT_FALSE(
+      TrailerSweepBlocked(observation, problem, remembered, ahead, r, std::nullopt, &track));
+  const std::vector<Vec2> returns{point};
+  const KnownPoints seen_now{&returns, nullptr, nullptr};
+  EXPECT_TRUE(TrailerSweepBlocked(observation, problem, seen_now, ahead, r, std::nullopt, &track));
   // A head that passed farther away (0.01 m to the other side) does not excuse the followers.
   for (Vec2& p : track) p.y = -0.01;
-  EXPECT_TRUE(TrailerSweepBlocked(observation, problem, known, ahead, r, std::nullopt, &track));
+  EXPECT_TRUE(
+      TrailerSweepBlocked(observation, problem, remembered, ahead, r, std::nullopt, &track));
 }
 
 ScenarioDef AsTrailer(const std::string& scene) {

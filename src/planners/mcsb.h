@@ -93,6 +93,7 @@ class McsbPlanner : public DecisionEngine {
   std::optional<std::string> ProveUnreachable(const Observation& observation) override;
 
   /// Stores a static point in S_obs and grows known_box_.
+  void ForgetUnderBody(const Observation& observation);
   void Remember(Vec2 p);
   void AddEscapeSubGoals(const Observation& observation, std::size_t waypoint);
   std::optional<std::size_t> BestCandidate(const Observation& observation,
@@ -113,6 +114,7 @@ class McsbPlanner : public DecisionEngine {
   McsbParams params_;
   double radius_ = 0.0;
   double margin_ = 0.0;     ///< [m] params_.margin plus the range-noise allowance
+  double corner_cut_ = 0.0;  ///< [m] trailers: TrailerCornerCut, kept round static obstacles
   FeatureParams features_;  ///< params_.features with delta_d_min raised above the noise
   double proof_allowance_ = 0.0;  ///< [m] range noise the enclosure proof allows for
   Aabb known_box_;                ///< bounding box of S_obs (valid when memory_ is not empty)

@@ -261,7 +261,7 @@ TEST(ChainTest, FollowerJointsLimitTurnsAfterACorner) {
   // one hitch along (the segment behind the corner heads back into the hitch's circle), so
   // the turn stops at the right angle.
   EXPECT_GT(omega + chain.JointAngle(0), omega + 0.5);
-  EXPECT_NEAR(chain.AllowedTurn(-1), kPi / 2.0, 1e-7);
+  EXPECT_NEAR(chain.AllowedTurn(-1), kPi / 2.0, 1e-7) << chain.AllowedTurn(-1) - kPi / 2.0;
   ChainDef unlimited = SixRakes();
   unlimited.max_joint_angle = kPi;
   const auto twin_turned = [&](double turn) {  // the same drive without a joint limit
@@ -387,10 +387,16 @@ TEST(ChainTest, AllowedTurnIsTheLargestThatFits) {
       // overshoot by a hair only (e.g. when a rake is about to pass a corner that ends a
       // full-limit turn): the sampled drive may come within its resolution (about
       // omega / h * step) of the limit, most of the time it exceeds it.
-      // Or a follower would leap along the path instead of sliding (the other reason a turn
-      // is refused).
+      // Or, on the way to it, the turn would pass a heading from which a follower would leap
+      // along the path instead of sliding (the other reason a turn is refused: the head could
+      // stop there).
       const double worst = MaxJointDrivingOn(too_far, 1.1 * h, 2e-5);
-      const bool leaps = LargestLeap(too_far, 1.1 * h, 0.01) > 0.0;
+      bool leaps = false;
+      for (int step = 1; step <= 50 && !leaps; ++step) {
+        Chain on_the_way = free;
+        on_the_way.Turn(sign * (allowed + 0.001 * step));
+        leaps = LargestLeap(on_the_way, 1.1 * h, 0.01) > 0.0;
+      }
       EXPECT_TRUE(worst > omega - 1e-3 || leaps) << "step " << k << " sign " << sign;
       ++tried;
       if (worst > omega || leaps) ++exceeded;

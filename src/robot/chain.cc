@@ -168,6 +168,10 @@ double Chain::ComputeAllowedTurn(int sign) const {
   // During the turn in place only the head's joint moves, by exactly the turn.
   const double head_room = std::max(0.0, omega - direction * JointAngle(1));
   if (FrontOnOneSegment()) return head_room;
+  // A turn may not stop at a heading from which a follower would leap, so it may not enter
+  // one: the room ends where the first such heading begins.
+  const double room = robot_detail::LeapFreeTurn(path_, s_, head_heading_, def_.hitch_spacing,
+                                                 sign, head_room);
   const double limit = omega + kJointSlack;
   const auto fits = [&](double turn) {
     const double heading = head_heading_ + direction * turn;
@@ -178,11 +182,11 @@ double Chain::ComputeAllowedTurn(int sign) const {
                                            heading, def_.hitch_spacing,
                                            size(), limit) <= limit;
   };
-  if (fits(head_room)) return head_room;
+  if (fits(room)) return room;
   // Bisection keeps `fitting` a turn that fits (0 does: the path so far was checked when its
   // last turn was made, and driving on after a reverse repeats that drive).
   double fitting = 0.0;
-  double failing = head_room;
+  double failing = room;
   while (failing - fitting > kTurnResolution) {
     const double mid = 0.5 * (fitting + failing);
     (fits(mid) ? fitting : failing) = mid;

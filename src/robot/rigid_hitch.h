@@ -21,4 +21,11 @@ double ChordForward(const Path& path, double arc, double chord);
 /// chord the follower is on the drive itself and slides.
 bool ChordJumpsDrivingOn(const Path& path, double s, double heading, double chord);
 
+/// The largest turn t in [0, max_turn] [rad] of the head at arc `s`, from `heading` in the
+/// direction `sign` (+1 CCW, -1 CW), such that no heading of [0, t] of that turn is one from
+/// which ChordJumpsDrivingOn would leap: the headings that leap form intervals (one per path
+/// vertex, worked out exactly), and a turn may not stop inside one, so it may not enter one.
+double LeapFreeTurn(const Path& path, double s, double heading, double chord, int sign,
+                    double max_turn);
+
 }  // namespace centibug::robot_detail

@@ -449,6 +449,49 @@ TEST(ChainTest, CreepAndTurnNeverMakesAFollowerLeap) {
   }
 }
 
+// A reverse may stop a rounding error past a vertex of the path (5e-17 m on full.yaml's
+// random-32-32-10-359 x csb): the walk back from the head then met that vertex at the head's
+// own place, a segment of no length, and took its direction as the path's. The turn after
+// it was let into headings from which rake 1 leapt 2.8 cm. The same moves as that run: turn
+// left until the joint stops it, 4 cm, right again, 3 cm, left, back 3 cm, 3 cm again, back
+// 3 cm, then every turn right the rule allows, and drive.
+TEST(ChainTest, ATurnAfterBackingToAVertexNeverMakesAFollowerLeap) {
+  Chain chain(SixRakes(), {{4.5, 1.5}, 1.8849555921538736});
+  const auto turn = [&](double by) {
+    while (std::abs(chain.Turn(by)) > 0.0) {
+    }
+  };
+  const auto drive = [&](double distance) {
+    double worst = 0.0;
+    for (int k = 0; k < static_cast<int>(std::lround(distance / 0.01)); ++k) {
+      const double from = chain.s();
+      chain.Forward(0.01);
+      worst = std::max(worst, LeapBetween(chain, from, chain.s(), chain.RakePosesAt(from, 0.0),
+                                          chain.RakePosesAt(chain.s(), 0.0)));
+    }
+    return worst;
+  };
+  turn(0.05);
+  EXPECT_EQ(drive(0.04), 0.0);
+  turn(-0.05);
+  EXPECT_EQ(drive(0.03), 0.0);
+  const double vertex = chain.path().arcs()[2];
+  turn(0.05);
+  EXPECT_NEAR(BackUp(chain, 0.03).moved, 0.03, 1e-12);
+  EXPECT_EQ(drive(0.03), 0.0);
+  EXPECT_NEAR(BackUp(chain, 0.03).moved, 0.03, 1e-12);
+  // The case in point: the head a rounding error past the vertex, not at it.
+  EXPECT_GT(chain.s(), vertex);
+  EXPECT_NEAR(chain.s(), vertex, 1e-15);
+  for (int steps = 1; steps <= 12; ++steps) {
+    Chain turned = chain;
+    for (int k = 0; k < steps; ++k) turned.Turn(-0.05);
+    Chain driven = turned;
+    EXPECT_EQ(LargestLeap(driven, 0.12, 0.01), 0.0)
+        << "after " << steps << " turn steps, turned to " << turned.Head().heading;
+  }
+}
+
 TEST(ChainTest, ReverseRetracesExactly) {
   Chain chain(SixRakes(), {{0.0, 0.0}, 0.0});
   chain.Forward(0.4);

@@ -20,18 +20,22 @@ double ExitRoot(double b, double c, double length2) {
   return std::clamp(t, 0.0, 1.0);
 }
 
-
 // The path from the point at arc s backward: that point, then the vertices strictly behind s,
 // up to the first one beyond two chords of it (which can only be the segment behind another):
-// every vertex a follower of a head at most one chord on from there can reach.
+// every vertex a follower of a head at most one chord on from there can reach. A vertex at
+// the place of the one before is left out: a segment of no length has no direction, and a
+// reverse may stop a rounding error past a vertex, which put the vertex itself next.
 std::vector<Vec2> WalkBack(const Path& path, double s, double chord) {
   const std::vector<Vec2>& points = path.points();
   const std::vector<double>& arcs = path.arcs();
   const Vec2 start = path.PointAt(s);
   std::vector<Vec2> back = {start};
+  const double same2 = (kEndSpare * chord) * (kEndSpare * chord);
   const auto behind = static_cast<std::size_t>(
       std::lower_bound(arcs.begin(), arcs.end(), s) - arcs.begin());
   for (std::size_t k = behind; k-- > 0;) {
+    const Vec2 step = points[k] - back.back();
+    if (Dot(step, step) <= same2) continue;
     back.push_back(points[k]);
     if (Dot(points[k] - start, points[k] - start) > 4.0 * chord * chord) break;
   }

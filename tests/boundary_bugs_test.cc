@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <stdexcept>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,32 +15,21 @@
 #include "centibug/planner.h"
 #include "centibug/scenario.h"
 #include "planners/common/boundary_follow.h"
+#include "scene_runner.h"
 
 namespace centibug {
 namespace {
 
-const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
+using BugRun = centibug_test::SceneRun;
 
-struct BugRun {
-  ScenarioDef scenario;
-  Trace trace;
-  Metrics metrics;
-};
-
+// `planner` at its defaults plus `overrides` on the shipped scene.
 BugRun RunWithParams(const std::string& scene, const std::string& planner,
                      const PlannerParams& overrides) {
-  BugRun run;
-  run.scenario = LoadScenario(kScenarios + scene + ".yaml");
-  run.scenario.planner.type = planner;
-  run.scenario.planner.params = ResolveParams(*FindPlanner(planner), overrides);
-  const World world = BuildWorld(run.scenario);
-  run.trace = RunScenario(run.scenario, world);
-  run.metrics = ComputeMetrics(run.scenario, run.trace);
-  return run;
+  return centibug_test::RunScene(scene, planner, overrides);
 }
 
 BugRun RunWith(const std::string& scene, const std::string& planner) {
-  return RunWithParams(scene, planner, {});
+  return centibug_test::RunScene(scene, planner);
 }
 
 struct Case {
@@ -208,12 +197,7 @@ TEST(BoundaryBugsRegistry, EveryPlannerHasItsParameters) {
 }
 
 TEST(BoundaryBugsParams, TurnRightAlsoReachesTheGoal) {
-  BugRun run;
-  run.scenario = LoadScenario(kScenarios + "long_wall.yaml");
-  run.scenario.planner.type = "bug2";
-  run.scenario.planner.params = ResolveParams(*FindPlanner("bug2"), {{"turn_left", 0.0}});
-  const World world = BuildWorld(run.scenario);
-  run.trace = RunScenario(run.scenario, world);
+  const BugRun run = RunWithParams("long_wall", "bug2", {{"turn_left", 0.0}});
   EXPECT_EQ(run.trace.outcome, Outcome::kReached) << run.trace.reason;
   // Turning right goes round the wall's other end: the path mirrors the left one's side.
   double max_x = -1e9;

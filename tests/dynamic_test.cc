@@ -10,32 +10,17 @@
 
 #include "centibug/metrics.h"
 #include "centibug/scenario.h"
+#include "scene_runner.h"
 
 namespace centibug {
 namespace {
 
-const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
+using DynamicRun = centibug_test::SceneRun;
 
-// ctest sets CENTIBUG_DATA to ../shared/data beside the source tree (the crowd reads it).
-LoadOptions DataOptions() {
-  LoadOptions options;
-  if (const char* data = std::getenv("CENTIBUG_DATA")) options.data_dir = data;
-  return options;
-}
-
-struct DynamicRun {
-  Trace trace;
-  Metrics metrics;
-};
-
+// The scene's own MCSB with its moving-obstacle logic on or off.
 DynamicRun RunWith(const std::string& scene, bool dynamic) {
-  ScenarioDef scenario = LoadScenario(kScenarios + scene + ".yaml", DataOptions());
-  scenario.planner.params["dynamic"] = dynamic ? 1.0 : 0.0;
-  const World world = BuildWorld(scenario);
-  DynamicRun run;
-  run.trace = RunScenario(scenario, world);
-  run.metrics = ComputeMetrics(scenario, run.trace);
-  return run;
+  return centibug_test::RunScene(scene, centibug_test::kShippedPlanner,
+                                 {{"dynamic", dynamic ? 1.0 : 0.0}});
 }
 
 class CrossingScene : public testing::TestWithParam<std::string> {};
@@ -97,11 +82,10 @@ TEST(MovingObstacles, FastRobotInAStaticMazeClassesNothingAsMoving) {
 
 TEST(MovingObstacles, CrowdFromRealEthTracksRuns) {
   ASSERT_NE(std::getenv("CENTIBUG_DATA"), nullptr) << "CENTIBUG_DATA must name the shared data";
-  ScenarioDef scenario = LoadScenario(kScenarios + "crowd_eth.yaml", DataOptions());
-  ASSERT_GT(scenario.moving.size(), 10u);
-  const World world = BuildWorld(scenario);
-  const Trace trace = RunScenario(scenario, world);
-  const Metrics metrics = ComputeMetrics(scenario, trace);
+  const DynamicRun run = centibug_test::RunScene("crowd_eth");  // as shipped
+  ASSERT_GT(run.scenario.moving.size(), 10u);
+  const Trace& trace = run.trace;
+  const Metrics& metrics = run.metrics;
   // The outcome is reported, not assumed: pedestrians replayed open-loop walk into the robot
   // at up to 1.5 m/s, which a 0.2 m/s centipede cannot always avoid. What must hold:
   EXPECT_EQ(metrics.collisions_static, 0);

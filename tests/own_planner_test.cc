@@ -11,16 +11,13 @@
 #include "centibug/bench.h"
 #include "centibug/scenario.h"
 #include "centibug/simulator.h"
+#include "scene_runner.h"
 
 namespace centibug {
 namespace {
 
-const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
-
 Outcome RunStraight(const std::string& scene) {
-  ScenarioDef scenario = LoadScenario(kScenarios + scene + ".yaml");
-  scenario.planner = PlannerSpec{"straight", ResolveParams(*FindPlanner("straight"), {})};
-  return RunScenario(scenario, BuildWorld(scenario)).outcome;
+  return centibug_test::RunScene(scene, "straight").trace.outcome;
 }
 
 TEST(OwnPlanner, RegisteredFromOutsideItRunsByName) {
@@ -44,7 +41,7 @@ TEST(OwnPlanner, BenchedAgainstMcsb) {
   const bench::Suite suite = bench::ParseSuite(
       "name: own\nplanners: [straight, mcsb]\n"
       "scenarios: [../scenarios/open_field.yaml, ../scenarios/long_wall.yaml]\n",
-      "own.yaml", kScenarios + "../suites");
+      "own.yaml", centibug_test::ScenariosDir() + "../suites");
   const std::vector<bench::CsvRow> rows =
       bench::RunSuite(suite, bench::PlanRuns(suite), bench::RunnerOptions{});
   const auto& columns = bench::CsvColumns();

@@ -11,37 +11,27 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <utility>
 
 #include "centibug/metrics.h"
 #include "centibug/planner.h"
 #include "centibug/robot.h"
 #include "centibug/scenario.h"
 #include "planners/csb.h"
+#include "scene_runner.h"
 
 namespace centibug {
 namespace {
 
-const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
-
-struct PlannedRun {
-  ScenarioDef scenario;
-  Trace trace;
-  Metrics metrics;
-};
+using PlannedRun = centibug_test::SceneRun;
 
 // `stop_on_collision` false lets a run go on past a contact, so that the planner's own
 // termination rule is exercised even where its point model clips a corner.
 PlannedRun RunWith(const std::string& scene, const std::string& planner,
                    bool stop_on_collision = true, const PlannerParams& params = {}) {
-  PlannedRun run;
-  run.scenario = LoadScenario(kScenarios + scene + ".yaml");
-  run.scenario.planner.type = planner;
-  run.scenario.planner.params = params;
-  run.scenario.sim.stop_on_collision = stop_on_collision;
-  const World world = BuildWorld(run.scenario);
-  run.trace = RunScenario(run.scenario, world);
-  run.metrics = ComputeMetrics(run.scenario, run.trace);
-  return run;
+  ScenarioDef scenario = centibug_test::LoadScene(scene, planner, params);
+  scenario.sim.stop_on_collision = stop_on_collision;
+  return centibug_test::RunScene(std::move(scenario));
 }
 
 const char* const kPlanners[] = {"pointbug", "cpb", "csb"};
@@ -151,7 +141,7 @@ TEST(RangeBugSize, PointRobotSettingCollidesWhereTheHeadDoesNotFit) {
 // keeps the head farther from the wall end on long_wall, and an explicit clearance in metres
 // replaces r + margin.
 TEST(RangeBugSize, DefaultClearanceIsTheVirtualRadiusPlusTheMargin) {
-  const ScenarioDef scenario = LoadScenario(kScenarios + "long_wall.yaml");
+  const ScenarioDef scenario = centibug_test::LoadScene("long_wall");
   const double r = VirtualRadius(scenario.robot.rake);
   const PlannedRun small = RunWith("long_wall", "csb", true, {{"margin", 0.0}});
   const PlannedRun large = RunWith("long_wall", "csb", true, {{"margin", 0.02}});

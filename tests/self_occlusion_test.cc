@@ -5,8 +5,8 @@
 
 #include <bit>
 #include <cmath>
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -21,6 +21,7 @@
 #include "centibug/simulator.h"
 #include "centibug/world.h"
 #include "planners/common/own_body_filter.h"
+#include "scene_runner.h"
 
 namespace centibug {
 namespace {
@@ -229,7 +230,7 @@ TEST(SelfOcclusionTest, LoaderReadsSelfFilterStrictly) {
 // own tail: with self_filter on and off, the same trace in everything but the recorded
 // scans (which differ by design: NaN against the body's range).
 struct Scene {
-  const char* file;
+  const char* name;
   int max_steps;
 };
 
@@ -239,17 +240,12 @@ std::uint64_t HashWithoutScans(Trace trace) {
 }
 
 TEST(SelfOcclusionTest, EveryPlannerDecidesTheSameWithTheFilterOnAndOff) {
-  const std::string dir = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
-  for (const Scene scene : {Scene{"u_trap_inside.yaml", 3000}, Scene{"static_field.yaml", 3000},
-                            Scene{"small_maze.yaml", 3000}}) {
+  for (const Scene scene :
+       {Scene{"u_trap_inside", 3000}, Scene{"static_field", 3000}, Scene{"small_maze", 3000}}) {
     std::size_t body_beams = 0;
     for (const PlannerInfo& info : PlannerRegistry()) {
-      SCOPED_TRACE(std::string(scene.file) + " x " + info.name);
-      ScenarioDef scenario = LoadScenario(dir + scene.file);
-      if (scenario.planner.type != info.name) {
-        scenario.planner.type = info.name;
-        scenario.planner.params = ResolveParams(info, {});
-      }
+      SCOPED_TRACE(std::string(scene.name) + " x " + info.name);
+      ScenarioDef scenario = centibug_test::LoadScene(scene.name, info.name);
       scenario.sim.max_steps = scene.max_steps;
       const World world = BuildWorld(scenario);
       scenario.sensor.self_filter = true;
@@ -265,7 +261,7 @@ TEST(SelfOcclusionTest, EveryPlannerDecidesTheSameWithTheFilterOnAndOff) {
       }
     }
     // Not vacuous: the planners did look at their own body on this scene.
-    EXPECT_GT(body_beams, 0u) << scene.file;
+    EXPECT_GT(body_beams, 0u) << scene.name;
   }
 }
 

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
@@ -25,12 +24,12 @@
 #include "centibug/scenario.h"
 #include "centibug/simulator.h"
 #include "centibug/world.h"
+#include "scene_runner.h"
 
 namespace centibug {
 namespace {
 
 const std::string kData = std::string(CENTIBUG_SOURCE_DIR) + "/tests/data/swept/";
-const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Samples per simulation step for the independent clearance.
@@ -291,9 +290,7 @@ TEST(SweptTest, RealOneMillimetreContactsAreCaught) {
 // figure12 x csb used to end "collision" with the bouncing box (6 moving collisions at
 // 70.5 s) while the true clearance stayed >= 0.0127 m.
 TEST(SweptTest, Figure12WithCsbHasNoFalseCollision) {
-  ScenarioDef scenario = Load(kScenarios + "figure12.yaml");
-  scenario.planner.type = "csb";
-  scenario.planner.params = ResolveParams(*FindPlanner("csb"), {});
+  const ScenarioDef scenario = centibug_test::LoadScene("figure12", "csb");
   const World world = BuildWorld(scenario);
   const Trace trace = RunScenario(scenario, world);
   ExpectCollisionsAreReal(scenario, world, trace, "figure12 x csb");
@@ -306,21 +303,13 @@ TEST(SweptTest, Figure12WithCsbHasNoFalseCollision) {
   }
 }
 
-LoadOptions DataOptions() {
-  LoadOptions options;
-  if (const char* data = std::getenv("CENTIBUG_DATA")) options.data_dir = data;
-  return options;
-}
-
 // The shipped scenes with moving obstacles, every planner: each collision charged is real.
 TEST(SweptTest, EveryCollisionInTheShippedMovingScenesIsReal) {
   for (const std::string scene :
        {"figure12", "moving_cross", "moving_head_on", "moving_overtake", "moving_several",
         "moving_tail", "moving_stop_turn_go", "crowd_eth"}) {
     for (const PlannerInfo& info : PlannerRegistry()) {
-      ScenarioDef scenario = LoadScenario(kScenarios + scene + ".yaml", DataOptions());
-      scenario.planner.type = info.name;
-      scenario.planner.params = ResolveParams(info, {});
+      const ScenarioDef scenario = centibug_test::LoadScene(scene, info.name);
       const World world = BuildWorld(scenario);
       const Trace trace = RunScenario(scenario, world);
       ExpectCollisionsAreReal(scenario, world, trace, scene + " x " + info.name);

@@ -16,11 +16,10 @@
 #include "planners/common/point_memory.h"
 #include "planners/common/trailer_sweep.h"
 #include "robot/trailer.h"
+#include "scene_runner.h"
 
 namespace centibug::planners {
 namespace {
-
-const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
 
 Problem TrailerProblem() {
   Problem problem;
@@ -121,7 +120,7 @@ TEST(TrailerSweep, AFollowerMayComeAsNearToARememberedPointAsTheHeadCame) {
 }
 
 ScenarioDef AsTrailer(const std::string& scene) {
-  ScenarioDef scenario = LoadScenario(kScenarios + scene + ".yaml");
+  ScenarioDef scenario = centibug_test::LoadScene(scene);
   scenario.robot.kinematics = Kinematics::kTrailer;
   return scenario;
 }

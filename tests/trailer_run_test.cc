@@ -10,14 +10,13 @@
 #include "centibug/scenario.h"
 #include "centibug/simulator.h"
 #include "robot/trailer.h"
+#include "scene_runner.h"
 
 namespace centibug {
 namespace {
 
-const std::string kScenarios = std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/";
-
 ScenarioDef AsTrailer(const std::string& scene) {
-  ScenarioDef scenario = LoadScenario(kScenarios + scene + ".yaml");
+  ScenarioDef scenario = centibug_test::LoadScene(scene);
   scenario.robot.kinematics = Kinematics::kTrailer;
   return scenario;
 }
@@ -59,7 +58,7 @@ TEST(TrailerRun, McsbRoundsTheLongWallWithItsTailClear) {
 
 TEST(TrailerRun, TheTrailerTraceDiffersFromTheLeadersOnTheSameScene) {
   const ScenarioDef trailer = AsTrailer("u_trap");
-  const ScenarioDef leader = LoadScenario(kScenarios + "u_trap.yaml");
+  const ScenarioDef leader = centibug_test::LoadScene("u_trap");
   EXPECT_NE(TraceHash(RunScenario(trailer, BuildWorld(trailer))),
             TraceHash(RunScenario(leader, BuildWorld(leader))));
 }

@@ -327,7 +327,7 @@ void RegisterGridSteps() {
 // --- whole runs -----------------------------------------------------------------
 
 const std::vector<std::string>& CanonicalScenes() {
-  // The scenes of tests/conformance_test.cc (tests/golden/trace_hashes.txt).
+  // The static scenes of MCSB's promises in tests/conformance_test.cc (kMcsbPromises).
   static const std::vector<std::string> scenes = {
       "open_field", "long_wall",  "u_trap",        "u_trap_inside",   "narrow_gap",
       "wide_gap",   "small_maze", "enclosed_goal", "movingai_random", "static_field"};

@@ -392,6 +392,49 @@ def test_a_follower_jumping_across_a_hairpin_of_the_path_is_found(tmp_path):
     assert cli.returncode == 1 and "follower_jump" in cli.stdout
 
 
+def _signed_turns(radians):
+    """Turn-in-place commands at the full rate for `radians` (either sign)."""
+    sign = 1.0 if radians > 0 else -1.0
+    return [(kind, sign * amount) for kind, amount in _turns(math.degrees(abs(radians)))]
+
+
+def _three_corners(first, second, third, legs):
+    """30 cm, a turn of `first` rad, legs[0] cm, `second`, legs[1] cm, `third`, 40 cm: three
+    corners within a hitch make one sharper corner, which a follower rounds by a slide or
+    jumps, depending on the turns."""
+    return ([("forward", 0.01)] * 30 + _signed_turns(first) + [("forward", 0.01)] * legs[0] +
+            _signed_turns(second) + [("forward", 0.01)] * legs[1] + _signed_turns(third) +
+            [("forward", 0.01)] * 40)
+
+
+def _judged(tmp_path, name, commands):
+    frames = follow_the_leader_frames(commands)
+    states = np.concatenate([straight_chain(0.0, 0.0, 0.0)[None], frames])
+    moves = _moves(states)
+    ratio = (moves[:, 1:] / body_judge.jump_limit(moves[:, :-1], HITCH)).max()
+    folder, scenario = write_run(tmp_path / name, frames, commands=[k for k, _ in commands])
+    return ratio, judge(folder, scenario)
+
+
+def test_a_follower_sliding_fast_round_three_corners_is_no_jump(tmp_path):
+    # Turns of 0.3, 0.3 and 1.55 rad 2 cm apart (ost003d-829 x bug2 in full.yaml had such a
+    # place): a follower moves 1.26 times the one-corner bound in a step, yet continuously
+    # (its move shrinks with the interval when the judge bisects the step on its own model).
+    ratio, result = _judged(tmp_path, "slide", _three_corners(0.3, 0.3, 1.55, (2, 2)))
+    assert ratio > 1.2
+    # (The corner, 2.15 rad in all, is sharper than a 90-degree joint allows: the judge finds
+    # that and the rakes it makes overlap, but no jump.)
+    assert kinds_found(result) == {"joint_limit", "self_overlap"}
+
+
+def test_a_follower_leaping_round_three_corners_is_a_jump(tmp_path):
+    # Turns of -0.3, 0.5 and 1.55 rad: past the bound by 1.34, and a leap (its move keeps its
+    # size however finely the step is bisected).
+    ratio, result = _judged(tmp_path, "leap", _three_corners(-0.3, 0.5, 1.55, (2, 1)))
+    assert ratio > 1.3
+    assert result["violations"]["follower_jump"]["frames"] > 0
+
+
 def test_a_follower_moving_while_its_predecessor_stands_is_a_jump_for_both_models(tmp_path):
     # The head turns in place; rake 4 is swung round rake 3 by 1 cm (the bars stay exact).
     for extra in ("", TRAILER):

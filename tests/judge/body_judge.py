@@ -19,7 +19,10 @@ Checks, on the initial pose and every frame (docs/body-judge.md):
   follower_jump     between two frames one step apart, a follower's centre moved further
                     than its predecessor's move D could pull it continuously: more than
                     JUMP_MARGIN * sqrt(D (2 L - D)) + TOL_JUMP_M (L the hitch; the chord of
-                    a follower rounding a right-angle corner), both kinematics
+                    a follower rounding a right-angle corner), both kinematics; under
+                    follow_the_leader a step past that bound is then bisected on the judge's
+                    own model of the placement (chord_model.py) and counts only if the move
+                    is a leap, not a fast slide round several corners within a hitch
   trailer_backward  (trailer only) between two frames one step apart whose step's command is
                     not `reverse`, a follower's centre moved against the mean of its two
                     headings (by more than TOL_BACKWARD_M)
@@ -46,6 +49,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import chord_model  # noqa: E402
 from rect_geometry import penetration_depth_cs, wrap_angle  # noqa: E402
 from run_reader import JudgeInputError, read_run  # noqa: E402
 
@@ -291,6 +295,18 @@ def _jump_check(report, run, states, one_step):
     limit = jump_limit(moved[:, :-1], run.body.hitch_spacing)   # follower i's, from i - 1
     follower = moved[:, 1:]
     bad = follower > limit
+    # The bound is a filter: under follow_the_leader, a step past it is bisected on the
+    # judge's own model of the placement (chord_model), and a fast slide is no jump.
+    rows = np.nonzero(bad.any(axis=1))[0]
+    if rows.size and run.body.kinematics != NON_HOLONOMIC and run.commands is not None:
+        try:
+            verdict = chord_model.verify_steps(states, run.commands, run.body.hitch_spacing,
+                                               one_step[rows])
+        except (ValueError, ZeroDivisionError, IndexError):
+            verdict = {}   # a trace the model cannot rebuild: every flag stands
+        for r in rows:
+            if verdict.get(int(one_step[r])) is False:
+                bad[r, :] = False
     found = _first_bad(bad, follower - limit)
     if found is not None:
         count, r, f = found

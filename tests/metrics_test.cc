@@ -83,8 +83,46 @@ TEST(MetricsTest, HandBuiltTrace) {
   EXPECT_EQ(m.collisions_static, 2);
   EXPECT_EQ(m.collisions_moving, 1);
   EXPECT_NEAR(m.first_collision_time_s, 0.1, 0.0);
+  // Rake 1 is the tail of two; the events at 0.15 s (the pan) and 0.2 s come in steps
+  // without a drive, the one at 0.1 s in the drive.
+  EXPECT_EQ(m.collisions_head, 1);
+  EXPECT_EQ(m.collisions_body, 0);
+  EXPECT_EQ(m.collisions_tail, 2);
+  EXPECT_EQ(m.collisions_at_rest, 2);
+  EXPECT_EQ(m.discomfort, 0.0);
+  EXPECT_EQ(m.still_while_approached_s, 0.0);
   EXPECT_NEAR(m.max_off_tracking_m, 0.03, 1e-12);
   EXPECT_EQ(m.trace_hash, TraceHash(trace));
+}
+
+// The crowd metrics on a four-rake chain standing in a pedestrian's way: clearances to the
+// moving obstacle 2.0, 0.9, 0.5 (while driving), 0.15, 0.1, 0.3 m, one frame every 0.05 s.
+TEST(MetricsTest, CrowdExposureAndCollisionsByPart) {
+  Trace trace;
+  trace.problem.chain.rakes = 4;
+  trace.initial_rakes.assign(4, Pose2{});
+  const double clearances[] = {2.0, 0.9, 0.5, 0.15, 0.1, 0.3};
+  for (int k = 0; k < 6; ++k) {
+    Frame frame = MakeFrame(k, trace.initial_rakes);
+    frame.min_clearance_moving = clearances[k];
+    frame.moved = k == 2 ? 0.01 : 0.0;
+    trace.frames.push_back(frame);
+  }
+  // Head and tail hit the pedestrian at rest, rake 2 while driving, rake 1 its own rake 3.
+  trace.collisions = {{0.15, 2, 7, true}, {0.2, 0, 7, true}, {0.25, 3, 7, true},
+                      {0.3, 1, -1, false, true, 3}};
+  const Metrics m = ComputeMetrics(ScenarioDef{}, trace);
+  EXPECT_EQ(m.collisions_head, 1);
+  EXPECT_EQ(m.collisions_body, 2);
+  EXPECT_EQ(m.collisions_tail, 1);
+  EXPECT_EQ(m.collisions_at_rest, 3);
+  EXPECT_EQ(m.collisions_moving, 3);
+  EXPECT_EQ(m.collisions_self, 1);
+  // 0.15 and 0.1 m are within 0.2 m: 2 of 6 frames.
+  EXPECT_NEAR(m.discomfort, 1.0 / 3.0, 1e-12);
+  // Standing, within 1 m and closer than the frame before: 0.9, 0.15 and 0.1 m (not 2.0 m,
+  // too far; not 0.5 m, driving; not 0.3 m, farther again).
+  EXPECT_NEAR(m.still_while_approached_s, 0.15, 1e-12);
 }
 
 TEST(MetricsTest, EmptyTrace) {
@@ -99,6 +137,8 @@ TEST(MetricsTest, EmptyTrace) {
   EXPECT_TRUE(m.clearance_capped);
   EXPECT_TRUE(m.moving_clearance_capped);
   EXPECT_EQ(m.first_collision_time_s, -1.0);
+  EXPECT_EQ(m.discomfort, 0.0);
+  EXPECT_EQ(m.still_while_approached_s, 0.0);
   EXPECT_EQ(m.max_off_tracking_m, 0.0);
 }
 

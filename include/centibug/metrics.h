@@ -32,6 +32,20 @@ struct Metrics {
   int collisions_static = 0;
   int collisions_moving = 0;
   int collisions_self = 0;  ///< rake against rake of the same chain
+  /// Collisions by the part of the chain that made them (rake 0; the last rake; any other),
+  /// whatever it met. A chain of one rake has a head only.
+  int collisions_head = 0;
+  int collisions_body = 0;
+  int collisions_tail = 0;
+  /// Collisions in a step in which the head did not drive (waiting, panning or turning in
+  /// place): what a pedestrian does to a robot that stands in its way.
+  int collisions_at_rest = 0;
+  /// Share [0, 1] of the run's simulated time with some rake closer than kDiscomfortDistance
+  /// to a moving obstacle (the discomfort of crowd-navigation benchmarks).
+  double discomfort = 0.0;
+  /// [s] simulated time the head stood still (no drive) while a moving obstacle within
+  /// kApproachDistance of the chain came closer.
+  double still_while_approached_s = 0.0;
   double first_collision_time_s = -1.0;  ///< -1 if none
   std::int64_t steps = 0;
   double planner_us_per_step = 0.0;  ///< wall-clock (not part of the trace hash)
@@ -42,6 +56,12 @@ struct Metrics {
   double max_off_tracking_m = 0.0;
   std::uint64_t trace_hash = 0;
 };
+
+/// [m] A moving obstacle nearer than this to any rake counts toward Metrics::discomfort.
+inline constexpr double kDiscomfortDistance = 0.2;
+/// [m] A moving obstacle within this of the chain that comes closer while the head stands
+/// still counts toward Metrics::still_while_approached_s.
+inline constexpr double kApproachDistance = 1.0;
 
 /// Uses the trace only, except for the planner name and seed taken from `scenario`.
 Metrics ComputeMetrics(const ScenarioDef& scenario, const Trace& trace);

@@ -205,6 +205,16 @@ CsvRow MakeRow(const Suite& suite, const RunSpec& run, const std::string& git_re
   if (!metrics->clearance_capped) set("min_clearance_m", Fixed(metrics->min_clearance_m));
   set("collisions", std::to_string(metrics->collisions));
   set("collisions_self", std::to_string(metrics->collisions_self));
+  set("collisions_moving", std::to_string(metrics->collisions_moving));
+  set("collisions_head", std::to_string(metrics->collisions_head));
+  set("collisions_body", std::to_string(metrics->collisions_body));
+  set("collisions_tail", std::to_string(metrics->collisions_tail));
+  set("collisions_at_rest", std::to_string(metrics->collisions_at_rest));
+  if (!metrics->moving_clearance_capped) {
+    set("min_clearance_moving_m", Fixed(metrics->min_clearance_moving_m));
+  }
+  set("discomfort", Fixed(metrics->discomfort));
+  set("still_while_approached_s", Fixed(metrics->still_while_approached_s));
   set("steps", std::to_string(metrics->steps));
   set("planner_us_per_step", fmt::format("{:.2f}", metrics->planner_us_per_step));
   set("wall_s", fmt::format("{:.4f}", wall_s));
@@ -223,7 +233,10 @@ const std::vector<std::string>& CsvColumns() {
       "reason",       "path_length_m",  "optimal_m",
       "path_ratio",   "octile_m",       "max_time_s",
       "sim_time_s",   "time_cost_tc_s", "min_clearance_m",
-      "collisions",   "collisions_self", "steps",   "planner_us_per_step",
+      "collisions",   "collisions_self", "collisions_moving",
+      "collisions_head", "collisions_body", "collisions_tail",
+      "collisions_at_rest", "min_clearance_moving_m", "discomfort",
+      "still_while_approached_s", "steps",   "planner_us_per_step",
       "wall_s",       "git_revision",   "trace_hash"};
   return columns;
 }

@@ -1,5 +1,7 @@
 // Metrics of a run, computed from the trace alone (the paper's TC of section 3.2, path
-// lengths, clearances, collisions and how far any rake strayed from the head's path).
+// lengths, clearances, collisions and how far any rake strayed from the head's path), and
+// the crowd-navigation ones (collisions by part and at rest, discomfort, standing still while
+// approached; after CrowdNav, Chen et al. 2019, and SocNavBench, Biswas et al. 2022).
 #include "centibug/metrics.h"
 
 #include <algorithm>
@@ -112,6 +114,50 @@ double MaxOffTracking(const Trace& trace) {
   return worst;
 }
 
+// Collisions by part and at rest, from the collision events and the frame of each.
+void CountCollisions(const Trace& trace, Metrics& m) {
+  const int tail = static_cast<int>(trace.initial_rakes.size()) - 1;
+  for (const CollisionEvent& event : trace.collisions) {
+    if (event.self) {
+      ++m.collisions_self;
+    } else if (event.moving) {
+      ++m.collisions_moving;
+    } else {
+      ++m.collisions_static;
+    }
+    ++(event.rake == 0 ? m.collisions_head
+                       : event.rake == tail ? m.collisions_tail : m.collisions_body);
+    // The step of the event is the first frame that ends at or after it (a contact found
+    // inside a step is timed inside it); one at the start has none.
+    const auto frame = std::lower_bound(
+        trace.frames.begin(), trace.frames.end(), event.time,
+        [](const Frame& f, double time) { return f.time < time - 1e-9; });
+    if (frame != trace.frames.end() && frame->moved == 0.0) ++m.collisions_at_rest;
+    if (m.first_collision_time_s < 0.0 || event.time < m.first_collision_time_s) {
+      m.first_collision_time_s = event.time;
+    }
+  }
+}
+
+// Discomfort and standing still while approached, step by step: each frame stands for the
+// simulated time since the one before.
+void CountExposure(const Trace& trace, Metrics& m) {
+  double previous_time = 0.0;
+  double previous_clearance = kClearanceCap;
+  double near = 0.0;
+  for (const Frame& frame : trace.frames) {
+    const double dt = frame.time - previous_time;
+    if (frame.min_clearance_moving < kDiscomfortDistance) near += dt;
+    if (frame.moved == 0.0 && frame.min_clearance_moving < kApproachDistance &&
+        frame.min_clearance_moving < previous_clearance) {
+      m.still_while_approached_s += dt;
+    }
+    previous_time = frame.time;
+    previous_clearance = frame.min_clearance_moving;
+  }
+  m.discomfort = m.sim_time_s > 0.0 ? near / m.sim_time_s : 0.0;
+}
+
 }  // namespace
 
 Metrics ComputeMetrics(const ScenarioDef& scenario, const Trace& trace) {
@@ -160,18 +206,8 @@ Metrics ComputeMetrics(const ScenarioDef& scenario, const Trace& trace) {
   }
 
   m.collisions = static_cast<int>(trace.collisions.size());
-  for (const CollisionEvent& event : trace.collisions) {
-    if (event.self) {
-      ++m.collisions_self;
-    } else if (event.moving) {
-      ++m.collisions_moving;
-    } else {
-      ++m.collisions_static;
-    }
-    if (m.first_collision_time_s < 0.0 || event.time < m.first_collision_time_s) {
-      m.first_collision_time_s = event.time;
-    }
-  }
+  CountCollisions(trace, m);
+  CountExposure(trace, m);
   m.max_off_tracking_m = MaxOffTracking(trace);
   m.trace_hash = TraceHash(trace);
   return m;

@@ -39,6 +39,12 @@ std::string ResultJson(const ScenarioDef& scenario, const Metrics& metrics) {
   result["collisions_static"] = metrics.collisions_static;
   result["collisions_moving"] = metrics.collisions_moving;
   result["collisions_self"] = metrics.collisions_self;
+  result["collisions_head"] = metrics.collisions_head;
+  result["collisions_body"] = metrics.collisions_body;
+  result["collisions_tail"] = metrics.collisions_tail;
+  result["collisions_at_rest"] = metrics.collisions_at_rest;
+  result["discomfort"] = Number(metrics.discomfort);
+  result["still_while_approached_s"] = Number(metrics.still_while_approached_s);
   result["first_collision_time_s"] =
       metrics.first_collision_time_s < 0.0 ? json(nullptr) : Number(metrics.first_collision_time_s);
   result["steps"] = metrics.steps;

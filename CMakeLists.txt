@@ -111,6 +111,7 @@ centibug_module(centibug_planners SOURCES
   planners/common/decision_engine.cc planners/common/decision_moves.cc
   planners/common/enclosure.cc
   planners/common/obstacle_tracker.cc planners/common/own_body_filter.cc
+  planners/common/own_path.cc
   planners/common/point_memory.cc planners/common/scan_features.cc
   planners/common/scan_filter.cc planners/common/steering.cc
   planners/common/sub_goals.cc planners/common/sudden_point_bug.cc

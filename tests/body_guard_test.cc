@@ -2,12 +2,17 @@
 // is found, from the observed poses alone, and a wrapped planner asking for it stops.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "centibug/planner.h"
+#include "centibug/random.h"
 #include "centibug/robot.h"
 #include "planners/common/body_guard.h"
+#include "planners/common/own_path.h"
+#include "scene_runner.h"
 
 namespace centibug::planner_common {
 namespace {
@@ -78,6 +83,64 @@ TEST(BodyGuard, AWrappedPlannerStopsStuckNamingTheRake) {
   EXPECT_EQ(stopped.command.type, CommandType::kStop);
   EXPECT_NE(stopped.reason.find("of its own chain (body guard)"), std::string::npos)
       << stopped.reason;
+}
+
+Observation Seen(const Chain& chain) {
+  Observation observation;
+  observation.rakes = chain.RakePoses();
+  observation.reversible_distance = chain.ReversibleDistance();
+  return observation;
+}
+
+// The path rebuilt from the observed poses puts every follower where the chain does, after
+// any drive from any place: through creep-and-turn curls (where followers outrun the head)
+// and after reverses (the next drive cuts the path where the head stands).
+TEST(OwnPath, PredictsWhereEveryFollowerGoesOnADrive) {
+  Rng rng(5);
+  ChainDef def;
+  def.rakes = 6;
+  def.hitch_spacing = 0.065;
+  Chain chain(def, {{0.0, 0.0}, 0.3});
+  OwnPath path;
+  path.Reset(def);
+  path.Observe(Seen(chain));
+  double worst = 0.0;
+  int checked = 0;
+  for (int step = 0; step < 3000; ++step) {
+    const double choice = rng.Uniform();
+    if (choice < 0.45) {
+      chain.Turn(rng.Uniform() < 0.7 ? 0.05 : -0.05);
+    } else if (choice < 0.55) {
+      chain.Reverse(0.01, 0.05);
+    } else {
+      const double distance = rng.Uniform(0.001, 0.01);
+      const std::vector<Pose2> predicted = path.PosesAfterDrive(chain.Head().heading, distance);
+      chain.Forward(distance);
+      const std::vector<Pose2> actual = chain.RakePoses();
+      ASSERT_EQ(predicted.size(), actual.size());
+      for (std::size_t i = 0; i < actual.size(); ++i) {
+        worst = std::max(worst, Distance(predicted[i].position, actual[i].position));
+      }
+      ++checked;
+    }
+    path.Observe(Seen(chain));
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_LT(worst, 1e-9);
+}
+
+// MCSB's creep-and-turn in a MovingAI corner curled the chain until a forward step brought
+// rake 3 (sliding 1.4 cm a step against the head's 1 cm, not along its heading) onto the
+// head. With the path's prediction the step is a blocked leg, and the run reaches the goal.
+TEST(BodyGuard, AChainCurledByCreepAndTurnDoesNotDriveIntoItself) {
+  ScenarioDef scenario = LoadScenario(std::string(CENTIBUG_SOURCE_DIR) +
+                                          "/tests/data/body/mcsb_curl_random-32-32-10-327.yaml",
+                                      centibug_test::SceneLoadOptions());
+  scenario.planner.params = ResolveParams(*FindPlanner("mcsb"), {});
+  const centibug_test::SceneRun run = centibug_test::RunScene(scenario);
+  EXPECT_EQ(run.metrics.collisions_self, 0);
+  EXPECT_EQ(run.metrics.collisions, 0);
+  EXPECT_EQ(run.metrics.outcome, "reached") << run.metrics.reason;
 }
 
 }  // namespace

@@ -46,15 +46,32 @@ std::optional<int> HeadMeetsOwnBody(const Observation& observation, const RakeDe
 }
 
 std::optional<int> StepMeetsOwnBody(const Observation& observation, const Problem& problem,
-                                    const MotionCommand& command) {
+                                    const MotionCommand& command, const OwnPath* path) {
   if (observation.rakes.size() < 3) return std::nullopt;
   if (command.type != CommandType::kForward && command.type != CommandType::kTurn) {
     return std::nullopt;
   }
   const Pose2 head = observation.rakes.front();
   const Pose2 after = HeadAfterStep(head, command, problem);
-  return HeadMeetsOwnBody(observation, problem.chain.rake, after,
-                          Distance(head.position, after.position));
+  const double step = Distance(head.position, after.position);
+  if (const auto rake = HeadMeetsOwnBody(observation, problem.chain.rake, after, step)) {
+    return rake;
+  }
+  if (path == nullptr || !path->Known() || command.type != CommandType::kForward) {
+    return std::nullopt;
+  }
+  const RakeDef& rake = problem.chain.rake;
+  for (const double part : {0.25, 0.5, 0.75, 1.0}) {
+    const std::vector<Pose2> poses = path->PosesAfterDrive(head.heading, part * step);
+    const Polygon grown = MakeRectangle(poses.front(), RakeLength(rake) + 2.0 * kBodyGuardMargin,
+                                        rake.width + 2.0 * kBodyGuardMargin);
+    for (std::size_t i = 2; i < poses.size(); ++i) {
+      if (PolygonsOverlap(grown, MakeRectangle(poses[i], RakeLength(rake), rake.width))) {
+        return static_cast<int>(i);
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 namespace {
@@ -65,10 +82,12 @@ class BodyGuard final : public Planner {
 
   void Reset(const Problem& problem) override {
     problem_ = problem;
+    path_.Reset(problem.chain);
     inner_->Reset(problem);
   }
 
   Decision Step(const Observation& observation) override {
+    path_.Observe(observation);
     Decision decision = inner_->Step(observation);
     if (decision.status != PlannerStatus::kRunning) return decision;
     // Passive trailers: a reverse the train could not make, asked for again, would be asked
@@ -79,7 +98,8 @@ class BodyGuard final : public Planner {
       decision.command = MotionCommand{};
       return decision;
     }
-    const std::optional<int> rake = StepMeetsOwnBody(observation, problem_, decision.command);
+    const std::optional<int> rake =
+        StepMeetsOwnBody(observation, problem_, decision.command, &path_);
     if (!rake) return decision;
     decision.reason = std::string(decision.command.type == CommandType::kForward ? "driving on"
                                                                                   : "turning") +
@@ -93,6 +113,7 @@ class BodyGuard final : public Planner {
  private:
   std::unique_ptr<Planner> inner_;
   Problem problem_;
+  OwnPath path_;
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "centibug/planner.h"
+#include "planners/common/own_path.h"
 
 namespace centibug::planner_common {
 
@@ -22,8 +23,12 @@ std::optional<int> HeadMeetsOwnBody(const Observation& observation, const RakeDe
 /// The rake (index >= 2) that one step of `command` (a turn or a forward move) would bring
 /// the head within kBodyGuardMargin of, at the observed poses; nullopt if none. Planners use
 /// it to treat their own body like an obstacle on the leg ahead.
+/// With `path` (known: follow_the_leader), a forward step is also tested at four instants
+/// of it with the followers where the path puts them then, since round a tight curl they move
+/// faster than the head and not along their headings.
 std::optional<int> StepMeetsOwnBody(const Observation& observation, const Problem& problem,
-                                    const MotionCommand& command);
+                                    const MotionCommand& command,
+                                    const OwnPath* path = nullptr);
 
 /// Wraps a planner: before each turn or forward step it asks for, the head's rectangle after
 /// that step (one step's worth, v dt or omega dt, inflated by kBodyGuardMargin) is tested

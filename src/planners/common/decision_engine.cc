@@ -52,6 +52,7 @@ void DecisionEngine::Reset(const Problem& problem) {
   goal_blocked_at_.reset();
   jackknifed_.reset();
   head_track_.clear();
+  own_path_.Reset(problem.chain);
   mode_ = Deciding{};
   overlay_ = PlannerOverlay{};
   decisions_ = 0;
@@ -67,6 +68,7 @@ std::size_t DecisionEngine::Here(const Observation& observation) {
 Decision DecisionEngine::Step(const Observation& raw) {
   // Every rule sees the scan with the own body filtered out (own_body_filter.h).
   const Observation& observation = own_body_.Apply(raw, problem_);
+  own_path_.Observe(observation);
   Perceive(observation);
   const bool at_goal = HeadAtGoal(observation, problem_, &overlay_);
   if (std::holds_alternative<Finished>(mode_)) return FinalDecision();
@@ -158,7 +160,7 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
   if (const auto turn = FaceGoalTurn(observation, problem_.goal, steer_.angle_tolerance)) {
     // Not into its own body, nor (trailers) toward a leg that would drag a trailer into
     // something: then it decides from the heading it has, and may swing wide first.
-    if (!planner_common::StepMeetsOwnBody(observation, problem_, *turn) &&
+    if (!planner_common::StepMeetsOwnBody(observation, problem_, *turn, &own_path_) &&
         !TrailerLegBlocked(observation, problem_.goal)) {
       return turn;
     }
@@ -183,7 +185,7 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
   }
   // The chain's own body is an obstacle like any other for the head.
   if (state == SteerState::kMoving &&
-      planner_common::StepMeetsOwnBody(observation, problem_, steer.command)) {
+      planner_common::StepMeetsOwnBody(observation, problem_, steer.command, &own_path_)) {
     state = SteerState::kBlocked;
   }
   // Passive trailers cut corners: the followers' predicted sweep must be clear as well.
@@ -279,7 +281,7 @@ std::optional<MotionCommand> DecisionEngine::SwingWide(const Observation& observ
   const MotionCommand forward{CommandType::kForward, nudge};
   if (CorridorBlocked(Known(), head.position, ahead, clearance()) ||
       TrailerStepBlocked(observation, nudge) ||
-      planner_common::StepMeetsOwnBody(observation, problem_, forward)) {
+      planner_common::StepMeetsOwnBody(observation, problem_, forward, &own_path_)) {
     return std::nullopt;
   }
   moving.swing += nudge;

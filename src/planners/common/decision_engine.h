@@ -25,6 +25,7 @@
 #include "centibug/planner.h"
 #include "planners/common/corridor.h"
 #include "planners/common/own_body_filter.h"
+#include "planners/common/own_path.h"
 #include "planners/common/scan_features.h"
 #include "planners/common/steering.h"
 
@@ -202,6 +203,7 @@ class DecisionEngine : public Planner {
   std::string TransitionTrail() const;
 
   Problem problem_;
+  planner_common::OwnPath own_path_;  // where the followers go as the head drives (body guard)
   OwnBodyFilter own_body_;  ///< returns on the own followers are unknown (issue 10)
   SteerParams steer_;
   double creep_limit_ = 0.0;  ///< [m] creep after which a target is given up

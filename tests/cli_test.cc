@@ -179,6 +179,8 @@ TEST_F(CliTest, RunWithoutScenarioRunsTheBuiltInDefault) {
   EXPECT_NE(result.out.find("figure12 [<built-in default>]"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("outcome:        reached"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("collisions:     0"), std::string::npos) << result.out;
+  // Figure 12 has moving obstacles: the summary says how near they came (issue 11).
+  EXPECT_NE(result.out.find("moving:         closest "), std::string::npos) << result.out;
   for (const char* name : kOutputFiles) EXPECT_TRUE(fs::exists(out / name)) << name;
 }
 

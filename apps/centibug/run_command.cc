@@ -97,7 +97,20 @@ void PrintSummary(const ScenarioDef& scenario, const Metrics& metrics,
   } else {
     fmt::print("min clearance:  {:.4f} m\n", metrics.min_clearance_m);
   }
-  fmt::print("collisions:     {}\n", metrics.collisions);
+  if (metrics.collisions == 0) {
+    fmt::print("collisions:     0\n");
+  } else {
+    fmt::print("collisions:     {} (head {}, body {}, tail {}; self {}; {} with the head not "
+               "driving)\n",
+               metrics.collisions, metrics.collisions_head, metrics.collisions_body,
+               metrics.collisions_tail, metrics.collisions_self, metrics.collisions_at_rest);
+  }
+  if (!metrics.moving_clearance_capped) {
+    fmt::print("moving:         closest {:.4f} m, within {:g} m {:.1f}% of the time, {:.2f} s "
+               "standing while one came closer\n",
+               metrics.min_clearance_moving_m, kDiscomfortDistance, 100.0 * metrics.discomfort,
+               metrics.still_while_approached_s);
+  }
   fmt::print("steps:          {}\n", metrics.steps);
   fmt::print("planner time:   {:.1f} us/step\n", metrics.planner_us_per_step);
   for (std::size_t i = 0; i < written.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -54,6 +55,13 @@ Trace HandTrace() {
   return trace;
 }
 
+// Collisions by part (head, body, tail) and at rest.
+void ExpectCollisionParts(const Metrics& m, const std::array<int, 4>& expected) {
+  EXPECT_EQ((std::array<int, 4>{m.collisions_head, m.collisions_body, m.collisions_tail,
+                                m.collisions_at_rest}),
+            expected);
+}
+
 TEST(MetricsTest, HandBuiltTrace) {
   ScenarioDef scenario;
   scenario.planner.type = "bug2";
@@ -85,10 +93,7 @@ TEST(MetricsTest, HandBuiltTrace) {
   EXPECT_NEAR(m.first_collision_time_s, 0.1, 0.0);
   // Rake 1 is the tail of two; the events at 0.15 s (the pan) and 0.2 s come in steps
   // without a drive, the one at 0.1 s in the drive.
-  EXPECT_EQ(m.collisions_head, 1);
-  EXPECT_EQ(m.collisions_body, 0);
-  EXPECT_EQ(m.collisions_tail, 2);
-  EXPECT_EQ(m.collisions_at_rest, 2);
+  ExpectCollisionParts(m, {1, 0, 2, 2});
   EXPECT_EQ(m.discomfort, 0.0);
   EXPECT_EQ(m.still_while_approached_s, 0.0);
   EXPECT_NEAR(m.max_off_tracking_m, 0.03, 1e-12);
@@ -112,10 +117,7 @@ TEST(MetricsTest, CrowdExposureAndCollisionsByPart) {
   trace.collisions = {{0.15, 2, 7, true}, {0.2, 0, 7, true}, {0.25, 3, 7, true},
                       {0.3, 1, -1, false, true, 3}};
   const Metrics m = ComputeMetrics(ScenarioDef{}, trace);
-  EXPECT_EQ(m.collisions_head, 1);
-  EXPECT_EQ(m.collisions_body, 2);
-  EXPECT_EQ(m.collisions_tail, 1);
-  EXPECT_EQ(m.collisions_at_rest, 3);
+  ExpectCollisionParts(m, {1, 2, 1, 3});
   EXPECT_EQ(m.collisions_moving, 3);
   EXPECT_EQ(m.collisions_self, 1);
   // 0.15 and 0.1 m are within 0.2 m: 2 of 6 frames.

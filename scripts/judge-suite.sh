@@ -6,7 +6,7 @@
 # "Judging a suite".
 #
 #   scripts/judge-suite.sh SUITE.yaml [--shards N] [--jobs J] [--out DIR] [--cli PATH]
-#                          [--keep-violating] [--no-plots]
+#                          [--keep-violating] [--no-plots] [--state DIR]
 #
 # --shards N   run the suite as N shards, one after the other (default 1); at most one
 #              shard's traces are on disk at a time
@@ -16,14 +16,17 @@
 # --cli PATH   the centibug binary (default build/centibug)
 # --keep-violating  keep the trace folders (and scenario files) of runs with violations
 #              in DIR/violating/ instead of deleting them
+# --state DIR  keep each shard's runs.csv and judge report in DIR (csv-K/, judge-K.json)
+#              instead of a temporary folder, and skip a shard that DIR already has: a run
+#              stopped part-way resumes where it stopped (same suite, --shards and binary)
 # Exit code: 0 every run clean, 1 some run has a violation, 2 bad input or a failed step.
 set -euo pipefail
 
-usage() { sed -n '7,20p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '7,22p' "$0" | sed 's/^# \{0,1\}//'; }
 fail() { echo "judge-suite.sh: $*" >&2; exit 2; }
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-suite="" shards=1 jobs=2 out="" cli="$root/build/centibug" keep=0 plots=()
+suite="" shards=1 jobs=2 out="" cli="$root/build/centibug" keep=0 plots=() state=""
 while (($#)); do
   case "$1" in
     --shards) shards="${2:?--shards needs N}"; shift 2 ;;
@@ -32,6 +35,7 @@ while (($#)); do
     --cli) cli="${2:?--cli needs PATH}"; shift 2 ;;
     --keep-violating) keep=1; shift ;;
     --no-plots) plots=(--no-plots); shift ;;
+    --state) state="${2:?--state needs DIR}"; shift 2 ;;
     -h | --help) usage; exit 0 ;;
     -*) usage >&2; fail "unknown option: $1" ;;
     *) [[ -z "$suite" ]] || fail "one suite only (got '$suite' and '$1')"; suite="$1"; shift ;;
@@ -52,9 +56,20 @@ mkdir -p "$out"
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/judge-suite.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
+keep_dir="$work"
+if [[ -n "$state" ]]; then
+  mkdir -p "$state"
+  keep_dir="$state"
+fi
 
 csvs=() reports=()
 for ((k = 1; k <= shards; ++k)); do
+  if [[ -n "$state" && -f "$keep_dir/judge-$k.json" && -f "$keep_dir/csv-$k/runs.csv" ]]; then
+    echo "judge-suite.sh: shard $k/$shards: judged before, kept ($keep_dir)" >&2
+    csvs+=("$keep_dir/csv-$k/runs.csv")
+    reports+=("$keep_dir/judge-$k.json")
+    continue
+  fi
   shard="$work/shard-$k"
   echo "judge-suite.sh: shard $k/$shards: bench" >&2
   "$cli" bench "$suite" --shard "$k/$shards" --jobs "$jobs" --no-plots --quiet \
@@ -69,11 +84,11 @@ for ((k = 1; k <= shards; ++k)); do
   echo "judge-suite.sh: shard $k/$shards: judging $found runs" >&2
   status=0
   "$python" "$judge" --traces "$shard/traces" --dump "$shard/dump" --json \
-    >"$work/judge-$k.json" || status=$?
+    >"$work/judge-$k.json.part" || status=$?
   ((status <= 1)) || fail "shard $k/$shards: the judge could not read a run (exit $status)"
   if ((keep && status == 1)); then
     mkdir -p "$out/violating"
-    "$python" - "$work/judge-$k.json" "$shard" "$out/violating" <<'PY'
+    "$python" - "$work/judge-$k.json.part" "$shard" "$out/violating" <<'PY'
 import json, os, shutil, sys
 report, shard, dest = sys.argv[1:]
 for run in json.load(open(report))["runs"]:
@@ -83,11 +98,13 @@ for run in json.load(open(report))["runs"]:
         shutil.copy(os.path.join(shard, "dump", stem + ".yaml"), os.path.join(dest, stem))
 PY
   fi
-  mkdir -p "$work/csv-$k"
-  cp "$shard/bench/runs.csv" "$shard/bench/skipped.csv" "$work/csv-$k/"
+  mkdir -p "$keep_dir/csv-$k"
+  cp "$shard/bench/runs.csv" "$shard/bench/skipped.csv" "$keep_dir/csv-$k/"
+  # The report last: a shard counts as done only once both are in place.
+  mv "$work/judge-$k.json.part" "$keep_dir/judge-$k.json"
   rm -rf "$shard"   # this shard's traces: disk use stays at one shard
-  csvs+=("$work/csv-$k/runs.csv")
-  reports+=("$work/judge-$k.json")
+  csvs+=("$keep_dir/csv-$k/runs.csv")
+  reports+=("$keep_dir/judge-$k.json")
 done
 
 "$cli" bench --merge "${csvs[@]}" --out "$out" --quiet "${plots[@]}" ||

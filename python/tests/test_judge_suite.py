@@ -36,3 +36,31 @@ def test_judge_suite_benchmarks_and_judges_quick_in_shards(tmp_path):
     # The body is a physical one in every run: nothing found.
     found = {p: {k: t[k] for k in KINDS if t[k]} for p, t in report["totals"].items()}
     assert not any(found.values()), json.dumps(found)
+
+
+def test_judge_suite_resumes_from_its_state_folder(tmp_path):
+    # A run stopped part-way (here: shard 9's files removed) picks up where it stopped: the
+    # shards it has are kept, the missing one is benchmarked and judged, and the merged
+    # runs.csv is the same as that of the whole run.
+    state, out = tmp_path / "state", tmp_path / "out"
+    command = ["bash", SCRIPT, os.path.join(SOURCE_DIR, "suites", "quick.yaml"), "--shards",
+               "9", "--jobs", "2", "--cli", CLI, "--out", str(out), "--no-plots", "--state",
+               str(state)]
+    first = subprocess.run(command, capture_output=True, text=True, cwd=SOURCE_DIR)
+    assert first.returncode == 0, first.stderr
+    assert sorted(os.listdir(state)) == sorted(["csv-%d" % k for k in range(1, 10)] +
+                                               ["judge-%d.json" % k for k in range(1, 10)])
+
+    def simulated(path):   # every column but the wall-clock ones
+        with open(path) as f:
+            return [{k: v for k, v in row.items() if k not in ("planner_us_per_step", "wall_s")}
+                    for row in csv.DictReader(f)]
+
+    whole = simulated(out / "runs.csv")
+    os.remove(state / "judge-9.json")
+    again = subprocess.run(command, capture_output=True, text=True, cwd=SOURCE_DIR)
+    assert again.returncode == 0, again.stderr
+    for k in range(1, 9):
+        assert "shard %d/9: judged before, kept" % k in again.stderr
+    assert "shard 9/9: bench" in again.stderr and "shard 1/9: bench" not in again.stderr
+    assert simulated(out / "runs.csv") == whole

@@ -135,10 +135,9 @@ def verify_steps(states, commands, h, rows):
     path = HeadPath([back, tuple(tail), tuple(head[0])])
     s = path.length
     wanted = set(int(r) for r in rows)
+    last = max(wanted, default=-1)
     found = {}
-    for k in range(len(commands)):
-        if k > max(wanted, default=-1):
-            break
+    for k in range(min(len(commands), last + 1)):
         start = s
         if commands[k] == "forward":
             if s < path.length:

@@ -26,12 +26,17 @@ Pose2 HeadAfterStep(const Pose2& head, const MotionCommand& command, const Probl
   }
 }
 
+// The head's rectangle at `head`, grown by kBodyGuardMargin on every side.
+Polygon GrownHead(const Pose2& head, const RakeDef& rake) {
+  return MakeRectangle(head, RakeLength(rake) + 2.0 * kBodyGuardMargin,
+                       rake.width + 2.0 * kBodyGuardMargin);
+}
+
 }  // namespace
 
 std::optional<int> HeadMeetsOwnBody(const Observation& observation, const RakeDef& rake,
                                     const Pose2& head, double follower_advance) {
-  const Polygon grown = MakeRectangle(head, RakeLength(rake) + 2.0 * kBodyGuardMargin,
-                                      rake.width + 2.0 * kBodyGuardMargin);
+  const Polygon grown = GrownHead(head, rake);
   for (std::size_t i = 2; i < observation.rakes.size(); ++i) {
     const Pose2& now = observation.rakes[i];
     // A follower moves toward its predecessor, along its own heading, while the head drives.
@@ -63,8 +68,7 @@ std::optional<int> StepMeetsOwnBody(const Observation& observation, const Proble
   const RakeDef& rake = problem.chain.rake;
   for (const double part : {0.25, 0.5, 0.75, 1.0}) {
     const std::vector<Pose2> poses = path->PosesAfterDrive(head.heading, part * step);
-    const Polygon grown = MakeRectangle(poses.front(), RakeLength(rake) + 2.0 * kBodyGuardMargin,
-                                        rake.width + 2.0 * kBodyGuardMargin);
+    const Polygon grown = GrownHead(poses.front(), rake);
     for (std::size_t i = 2; i < poses.size(); ++i) {
       if (PolygonsOverlap(grown, MakeRectangle(poses[i], RakeLength(rake), rake.width))) {
         return static_cast<int>(i);

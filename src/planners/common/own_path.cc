@@ -28,12 +28,15 @@ void OwnPath::Reset(const ChainDef& chain) {
   arc_ = tail_arc_ = reversible_ = 0.0;
 }
 
-bool OwnPath::Known() const {
-  return started_ && chain_.kinematics == Kinematics::kFollowTheLeader && chain_.rakes >= 3;
+bool OwnPath::Modelled() const {
+  return chain_.kinematics == Kinematics::kFollowTheLeader && chain_.rakes >= 3;
 }
 
+bool OwnPath::Known() const { return started_ && Modelled(); }
+
 void OwnPath::Observe(const Observation& observation) {
-  if (observation.rakes.size() < 2) return;
+  // Trailers leave the path, and a chain of one or two rakes has no follower to meet.
+  if (!Modelled() || observation.rakes.size() < 2) return;
   const Vec2 head = observation.rakes.front().position;
   if (!started_) {
     // The chain starts straight on its path, the tail at the path's start.

@@ -29,6 +29,8 @@ class OwnPath {
   std::vector<Pose2> PosesAfterDrive(double heading, double distance) const;
 
  private:
+  bool Modelled() const;  // follow_the_leader with followers the head can meet
+
   ChainDef chain_;
   bool started_ = false;
   Path path_;                 // the whole path: a reverse may take the chain far back along it

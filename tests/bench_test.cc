@@ -69,6 +69,8 @@ TEST(BenchSuite, ErrorsNameFileLineAndField) {
        "planners[0].type", "unknown planner"},
       {"name: t\nplanners:\n  - mcsb\n  - mcsb\ngenerators: [{type: rects, count: 1}]\n", 4,
        "planners[1]", "duplicate planner name"},
+      {"name: t\nplanners:\n  - mcsb\n  - all\ngenerators: [{type: rects, count: 1}]\n", 4,
+       "planners[1]", "duplicate planner name 'mcsb'"},
       {"name: t\nplanners:\n  - {type: mcsb, params: {margn: 1}}\n"
        "generators: [{type: rects, count: 1}]\n",
        3, "planners[0].params.margn", "unknown parameter"},
@@ -141,8 +143,19 @@ TEST(BenchSuite, ExpandsGlobsPlannersAndSeeds) {
   EXPECT_EQ(ranged.seeds, (std::vector<std::uint64_t>{7, 8, 9}));
 
   const Suite all = Parse("planners: all\ngenerators: [{type: traps, count: 2}]\n");
-  EXPECT_EQ(all.planners.size(), PlannerRegistry().size());
+  std::vector<std::string> planners;  // every built-in planner but the calibration baselines
+  for (const PlannerInfo& info : PlannerRegistry()) {
+    if (!info.calibration) planners.push_back(info.name);
+  }
+  ASSERT_EQ(all.planners.size(), planners.size());
+  for (std::size_t i = 0; i < planners.size(); ++i) EXPECT_EQ(all.planners[i].name, planners[i]);
   EXPECT_EQ(all.cases.size(), 2u);
+  // `all` as a list item, with the baselines named next to it.
+  const Suite with_baselines =
+      Parse("planners: [all, straight, still]\ngenerators: [{type: traps, count: 1}]\n");
+  ASSERT_EQ(with_baselines.planners.size(), planners.size() + 2);
+  EXPECT_EQ(with_baselines.planners[planners.size()].name, "straight");
+  EXPECT_EQ(with_baselines.planners.back().name, "still");
 }
 
 TEST(BenchGenerators, SameSeedSameYamlAndEveryCaseValid) {

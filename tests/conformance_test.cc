@@ -70,13 +70,16 @@ std::vector<RunKey> AllRuns() {
 
 std::string Describe(const RunKey& key) { return key.first + " x " + key.second; }
 
-// Each run must keep these whatever its outcome.
+// Each run must keep these whatever its outcome. A calibration baseline (`straight`) drives
+// into walls by design: only that is waived for it.
 void ExpectInvariants(const SceneRun& run) {
   const Metrics& metrics = run.metrics;
   EXPECT_NE(run.trace.outcome, Outcome::kError) << "a planner defect: " << run.trace.reason;
   EXPECT_FALSE(run.trace.reason.empty());
   EXPECT_EQ(metrics.collisions_self, 0) << run.trace.reason;
-  EXPECT_EQ(metrics.collisions_static, 0) << run.trace.reason;
+  if (!FindPlanner(run.scenario.planner.type)->calibration) {
+    EXPECT_EQ(metrics.collisions_static, 0) << run.trace.reason;
+  }
   if (run.trace.outcome != Outcome::kCollision) {
     EXPECT_EQ(metrics.collisions, 0);
     EXPECT_GT(metrics.min_clearance_m, 0.0);

@@ -17,19 +17,19 @@ namespace centibug {
 namespace {
 
 Outcome RunStraight(const std::string& scene) {
-  return centibug_test::RunScene(scene, "straight").trace.outcome;
+  return centibug_test::RunScene(scene, "my_straight").trace.outcome;
 }
 
 TEST(OwnPlanner, RegisteredFromOutsideItRunsByName) {
   own_planner::RegisterStraightPlanner();
-  ASSERT_NE(FindPlanner("straight"), nullptr);
+  ASSERT_NE(FindPlanner("my_straight"), nullptr);
   const std::vector<std::string> users = UserPlannerNames();
-  EXPECT_NE(std::find(users.begin(), users.end(), "straight"), users.end());
+  EXPECT_NE(std::find(users.begin(), users.end(), "my_straight"), users.end());
   EXPECT_EQ(RunStraight("open_field"), Outcome::kReached);
   EXPECT_EQ(RunStraight("long_wall"), Outcome::kCollision);  // it sees nothing
   // A scenario file may name it like any planner.
   const ScenarioDef named = ParseScenario(
-      "task: {start: {x: 0, y: 0}, goal: [1, 0]}\nplanner: {type: straight, "
+      "task: {start: {x: 0, y: 0}, goal: [1, 0]}\nplanner: {type: my_straight, "
       "params: {aim_tolerance: 0.01}}\n",
       "t.yaml", ".");
   EXPECT_EQ(named.planner.params.at("aim_tolerance"), 0.01);
@@ -39,7 +39,7 @@ TEST(OwnPlanner, RegisteredFromOutsideItRunsByName) {
 TEST(OwnPlanner, BenchedAgainstMcsb) {
   own_planner::RegisterStraightPlanner();
   const bench::Suite suite = bench::ParseSuite(
-      "name: own\nplanners: [straight, mcsb]\n"
+      "name: own\nplanners: [my_straight, mcsb]\n"
       "scenarios: [../scenarios/open_field.yaml, ../scenarios/long_wall.yaml]\n",
       "own.yaml", centibug_test::ScenariosDir() + "../suites");
   const std::vector<bench::CsvRow> rows =
@@ -53,7 +53,7 @@ TEST(OwnPlanner, BenchedAgainstMcsb) {
   int mcsb_reached = 0;
   for (const bench::CsvRow& row : rows) {
     const bool reached = row[column("outcome")] == "reached";
-    (row[column("planner")] == "straight" ? straight_reached : mcsb_reached) += reached;
+    (row[column("planner")] == "my_straight" ? straight_reached : mcsb_reached) += reached;
   }
   EXPECT_EQ(straight_reached, 1);  // open_field only
   EXPECT_EQ(mcsb_reached, 2);

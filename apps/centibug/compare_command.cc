@@ -44,7 +44,9 @@ int Execute(const CompareOptions& options) {
     }
     world = BuildWorld(scenario);
     if (options.planners.empty()) {
-      for (const PlannerInfo& info : PlannerRegistry()) planners.push_back(&info);
+      for (const PlannerInfo& info : PlannerRegistry()) {
+        if (!info.calibration) planners.push_back(&info);  // the baselines only when named
+      }
     }
     for (const std::string& name : options.planners) {
       const PlannerInfo* info = FindPlanner(name);

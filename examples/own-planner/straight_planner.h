@@ -44,7 +44,7 @@ class StraightPlanner : public centibug::Planner {
 /// src/planners/registry.cc).
 inline void RegisterStraightPlanner() {
   centibug::PlannerInfo info;
-  info.name = "straight";
+  info.name = "my_straight";  // the built-in `straight` is the same baseline
   info.summary = "turns to face the goal, then drives at it; sees nothing";
   info.citation = "centibug tutorial (docs/tutorial-own-planner.md)";
   info.params = {{"aim_tolerance", 1e-3, 1e-6, 0.5, "rad", "heading error that still drives"}};

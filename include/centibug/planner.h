@@ -120,6 +120,9 @@ struct PlannerInfo {
   std::vector<ParamSpec> params;
   /// `params` holds every declared parameter (defaults filled in by ResolveParams).
   std::function<std::unique_ptr<Planner>(const PlannerParams& params)> make;
+  /// A calibration baseline (`straight`, `still`), not a planner: a suite's `planners: all`
+  /// leaves it out (name it to run it), and the conformance harness allows it collisions.
+  bool calibration = false;
 };
 
 /// Every built-in planner, in a fixed order (explicit registry: src/planners/registry.cc).

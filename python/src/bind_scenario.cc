@@ -41,6 +41,7 @@ py::dict PlannerDict(const PlannerInfo& info, bool builtin) {
   item["summary"] = info.summary;
   item["citation"] = info.citation;
   item["builtin"] = builtin;
+  item["calibration"] = info.calibration;  // straight, still: baselines, not planners
   py::list params;
   for (const ParamSpec& spec : info.params) params.append(ParamSpecDict(spec));
   item["params"] = params;

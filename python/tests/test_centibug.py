@@ -101,6 +101,8 @@ def test_planners_list_every_builtin_with_its_specs():
     margin = {p["name"]: p for p in listed["mcsb"]["params"]}["margin"]
     assert margin["min"] <= margin["default"] <= margin["max"]
     assert listed["mcsb"]["citation"].startswith("S. K. Das")
+    assert not listed["mcsb"]["calibration"]
+    assert listed["straight"]["calibration"] and listed["still"]["calibration"]
 
 
 def test_a_python_planner_that_drives_straight_collides_and_reaches():

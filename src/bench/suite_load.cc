@@ -159,18 +159,33 @@ void ParseGenerators(const Field& list, const std::string& suite_file, const Loa
   }
 }
 
+// `planners: all`: every built-in planner with its defaults, not the calibration baselines.
+std::vector<PlannerEntry> AllPlanners() {
+  std::vector<PlannerEntry> planners;
+  for (const PlannerInfo& info : PlannerRegistry()) {
+    if (!info.calibration) planners.push_back({info.name, info.name, {}});
+  }
+  return planners;
+}
+
 std::vector<PlannerEntry> ParsePlanners(const Field& field) {
   std::vector<PlannerEntry> planners;
   if (field.node().IsScalar()) {
     if (field.String() != "all") {
       field.Fail("expected 'all' or a list of planners, got '" + ClipValue(field.String()) + "'");
     }
-    for (const PlannerInfo& info : PlannerRegistry())
-      planners.push_back({info.name, info.name, {}});
-    return planners;
+    return AllPlanners();
   }
   std::set<std::string> names;
   for (const Field& item : field.Items()) {
+    // `all` as an item: every planner there (`[all, straight, still]` adds the baselines).
+    if (item.node().IsScalar() && item.String() == "all") {
+      for (PlannerEntry& entry : AllPlanners()) {
+        if (!names.insert(entry.name).second) item.Fail("duplicate planner name '" + entry.name + "'");
+        planners.push_back(std::move(entry));
+      }
+      continue;
+    }
     PlannerEntry entry;
     if (item.node().IsMap()) item.ExpectKeys({"name", "type", "params"});
     // Fields are never assigned to: a YAML::Node assignment would overwrite the node itself.

@@ -12,6 +12,7 @@
 #include "centibug/errors.h"
 #include "centibug/planner.h"
 
+#include "planners/calibration.h"
 #include "planners/common/body_guard.h"
 #include "planners/family.h"
 #include "planners/mcsb.h"
@@ -36,7 +37,8 @@ const std::vector<PlannerInfo>& PlannerRegistry() {
          "S. K. Das, A. K. Dutta, S. K. Debnath, IAES Int. J. Artificial Intelligence 8(2), "
          "2019, 95-106, doi:10.11591/ijai.v8.i2.pp95-106",
          planners::McsbParamSpecs(), &MakeMcsb});
-    for (auto* group : {&planners::BoundaryBugPlanners, &planners::RangeBugPlanners}) {
+    for (auto* group : {&planners::BoundaryBugPlanners, &planners::RangeBugPlanners,
+                        &planners::CalibrationPlanners}) {
       for (PlannerInfo& info : group()) all.push_back(std::move(info));
     }
     return all;

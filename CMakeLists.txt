@@ -143,7 +143,7 @@ centibug_module(centibug_bench SOURCES
   bench/generate_common.cc bench/generate_indoor.cc bench/generate_mazes.cc
   bench/generate_rects.cc bench/generate_traps.cc bench/generators.cc bench/results.cc
   bench/run_traces.cc bench/runner.cc bench/suite_load.cc bench/suite_movingai.cc
-  bench/summary.cc bench/variants.cc)
+  bench/summary.cc bench/summary_crowd.cc bench/variants.cc)
 target_link_libraries(centibug_bench PUBLIC centibug_output centibug_reference PRIVATE yaml-cpp
                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 

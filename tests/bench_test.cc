@@ -675,5 +675,54 @@ TEST(BenchResults, SummaryCountsPlannersFamiliesAndSkippedRows) {
   EXPECT_NE(md.find("m.scen:4: no start heading fits"), std::string::npos);
 }
 
+TEST(BenchResults, CrowdSectionSetsApartTheCasesWhereStillIsHit) {
+  RunTable table;
+  table.header = CsvColumns();
+  auto row = [&](const std::string& planner, const std::string& scenario,
+                 const std::string& outcome, const std::string& part = "") {
+    CsvRow r(table.header.size());
+    for (std::size_t c = 0; c < table.header.size(); ++c) {
+      const std::string& h = table.header[c];
+      if (h == "planner") r[c] = planner;
+      if (h == "family") r[c] = "crowd";
+      if (h == "scenario") r[c] = scenario;
+      if (h == "seed") r[c] = "1";
+      if (h == "outcome") r[c] = outcome;
+      if (h == "sim_time_s") r[c] = "40";
+      const bool hit = outcome == "collision";
+      if (h == "collisions" || h == "collisions_moving") r[c] = hit ? "1" : "0";
+      if (h == "collisions_" + part) r[c] = hit ? "1" : "0";
+      if (h == "collisions_at_rest") r[c] = hit && planner == "still" ? "1" : "0";
+    }
+    table.rows.push_back(r);
+  };
+  // c1: still is hit (unavoidable at rest); c2, c3: avoidable.
+  row("still", "c1", "collision", "tail");
+  row("still", "c2", "timeout");
+  row("still", "c3", "timeout");
+  row("mcsb", "c1", "collision", "body");
+  row("mcsb", "c2", "reached");
+  row("mcsb", "c3", "collision", "head");
+  const std::string md = SummaryMarkdown("s", table, {});
+  const std::size_t section = md.find("## Crowds");
+  ASSERT_NE(section, std::string::npos) << md;
+  EXPECT_NE(md.find("hit in 1 of the 3 cases", section), std::string::npos) << md;
+  const std::size_t avoidable = md.find("### The 2 avoidable cases", section);
+  ASSERT_NE(avoidable, std::string::npos) << md;
+  // All cases: mcsb 1 of 3 reached, 2 collisions (head 1, body 1).
+  const std::string all_mcsb = "| mcsb | 3 | 33.3 | 66.7 | 1 | 1 | 0 | 0 | 0 | 0 | 40.0 |";
+  EXPECT_LT(md.find(all_mcsb, section), avoidable) << md;
+  // Avoidable: c2 reached, c3 head collision.
+  EXPECT_NE(md.find("| mcsb | 2 | 50.0 | 50.0 | 1 | 0 | 0 | 0 | 0 | 0 | 40.0 |", avoidable),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| still | 2 | 0.0 | 0.0 | 0 | 0 | 0 | 0 | 0 | 0 | - |", avoidable),
+            std::string::npos)
+      << md;
+  // Without `still` runs there is no such section.
+  table.rows.erase(table.rows.begin(), table.rows.begin() + 3);
+  EXPECT_EQ(SummaryMarkdown("s", table, {}).find("## Crowds"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace centibug::bench

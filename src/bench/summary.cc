@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/summary_crowd.h"
 #include "centibug/bench.h"
 
 namespace centibug::bench {
@@ -320,6 +321,8 @@ std::string SummaryMarkdown(const std::string& suite_name, const RunTable& table
     text += Matrix(planners, families, common_by_planner, common_by_family,
                    [](const Group& g) { return Stat(g.ratios, true, 3); });
   }
+
+  text += internal::CrowdSection(table);
 
   text += fmt::format("\n## Skipped MovingAI rows\n\n{} row(s) could not become a scenario",
                       skipped.size());

@@ -1,0 +1,28 @@
+# Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
+# replayed over a walled 10 x 10 m arena; recording window
+# [0, 0, 10, 10] from t = 200 s; the robot crosses up. Measured: 1.77 pedestrians in the arena on average
+# over the first 70 s.
+name: eth_08
+description: "eth pedestrians, window from 200 s, crossing up, 1.8 in the arena on average"
+world:
+  obstacles:
+    - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
+    - {type: rectangle, center: [5, 10.05], size: [10.2, 0.1]}
+    - {type: rectangle, center: [-0.05, 5], size: [0.1, 10.2]}
+    - {type: rectangle, center: [10.05, 5], size: [0.1, 10.2]}
+  crowds:
+    - type: eth
+      file: data:pedestrians/biwi_eth.txt
+      radius: 0.25
+      time_offset: 200
+      translate: [0, 0]
+      region: [0, 0, 10, 10]
+      max_pedestrians: 97
+task:
+  start: {x: 5, y: 0.5, heading_deg: 90}
+  goal: [5, 9.5]
+planner:
+  type: mcsb
+sim:
+  max_time: 150
+  seed: 1

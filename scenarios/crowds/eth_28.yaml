@@ -1,0 +1,28 @@
+# Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
+# replayed over a walled 10 x 10 m arena; recording window
+# [3, -2, 13, 8] from t = 320 s; the robot crosses down. Measured: 5.41 pedestrians in the arena on average
+# over the first 70 s.
+name: eth_28
+description: "eth pedestrians, window from 320 s, crossing down, 5.4 in the arena on average"
+world:
+  obstacles:
+    - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
+    - {type: rectangle, center: [5, 10.05], size: [10.2, 0.1]}
+    - {type: rectangle, center: [-0.05, 5], size: [0.1, 10.2]}
+    - {type: rectangle, center: [10.05, 5], size: [0.1, 10.2]}
+  crowds:
+    - type: eth
+      file: data:pedestrians/biwi_eth.txt
+      radius: 0.25
+      time_offset: 320
+      translate: [-3, 2]
+      region: [3, -2, 13, 8]
+      max_pedestrians: 156
+task:
+  start: {x: 5, y: 9.5, heading_deg: -90}
+  goal: [5, 0.5]
+planner:
+  type: mcsb
+sim:
+  max_time: 150
+  seed: 1

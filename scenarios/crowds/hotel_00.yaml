@@ -1,0 +1,28 @@
+# Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
+# replayed over a walled 7 x 10 m arena; recording window
+# [-4, -9, 3, 1] from t = 300 s; the robot crosses up. Measured: 0.56 pedestrians in the arena on average
+# over the first 70 s.
+name: hotel_00
+description: "hotel pedestrians, window from 300 s, crossing up, 0.6 in the arena on average"
+world:
+  obstacles:
+    - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
+    - {type: rectangle, center: [3.5, 10.05], size: [7.2, 0.1]}
+    - {type: rectangle, center: [-0.05, 5], size: [0.1, 10.2]}
+    - {type: rectangle, center: [7.05, 5], size: [0.1, 10.2]}
+  crowds:
+    - type: eth
+      file: data:pedestrians/biwi_hotel.txt
+      radius: 0.25
+      time_offset: 300
+      translate: [4, 9]
+      region: [-4, -9, 3, 1]
+      max_pedestrians: 71
+task:
+  start: {x: 3.5, y: 0.5, heading_deg: 90}
+  goal: [3.5, 9.5]
+planner:
+  type: mcsb
+sim:
+  max_time: 150
+  seed: 1

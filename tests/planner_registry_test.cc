@@ -1,10 +1,13 @@
-// The planner registry's parameter rules: names, ranges, booleans, counts and special values.
+// The planner registry: parameter rules (names, ranges, booleans, counts, special values) and
+// the structs' defaults against the specs'.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 
 #include "centibug/planner.h"
+#include "planners/bug_base.h"
+#include "planners/mcsb.h"
 
 namespace centibug {
 namespace {
@@ -62,6 +65,23 @@ TEST(PlannerRegistry, EveryRegisteredDefaultIsValid) {
     EXPECT_NO_THROW(ResolveParams(info, {})) << info.name;
     EXPECT_FALSE(info.citation.empty()) << info.name;
   }
+}
+
+// A planner's defaults live in its ParamSpecs (what `centibug list`, the docs and the bench
+// show); the C++ structs carry the same numbers only so that a default-constructed one is
+// usable. They must agree.
+TEST(PlannerRegistry, StructDefaultsAreTheSpecsDefaults) {
+  EXPECT_TRUE(planners::McsbParamsFrom(ResolveParams(*FindPlanner("mcsb"), {})) ==
+              planners::McsbParams{});
+  for (const char* name : {"bug1", "bug2", "distbug", "visbug21", "tangentbug"}) {
+    EXPECT_TRUE(planners::BugParamsFrom(ResolveParams(*FindPlanner(name), {})) ==
+                planners::BugParams{})
+        << name;
+  }
+  // Not vacuous: a changed default is seen.
+  PlannerParams changed = ResolveParams(*FindPlanner("mcsb"), {});
+  changed["max_wait"] += 1.0;
+  EXPECT_FALSE(planners::McsbParamsFrom(changed) == planners::McsbParams{});
 }
 
 }  // namespace

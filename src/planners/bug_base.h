@@ -22,6 +22,10 @@ struct BugParams {
   double max_follow = 60.0;  ///< [m] longest following of one obstacle before kStuck
   double max_path = 100.0;   ///< [m] longest head path of the whole run before kStuck
   double dist_step = 0.1;    ///< [m] DistBug's Step F
+
+  /// The registry's specs are the defaults (one source); planner_registry_test checks that
+  /// BugParamsFrom(the specs' defaults) equals BugParams{}.
+  bool operator==(const BugParams&) const = default;
 };
 
 /// The ParamSpecs every boundary bug shares (margin, step, goal_step, turn_left,

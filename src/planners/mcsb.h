@@ -37,6 +37,10 @@ struct McsbParams {
   /// Prove "unreachable" from S_obs (enclosure.h) at each decision point: centibug's own.
   bool enclosure_proof = true;
   int max_decisions = 500;  ///< loop guard: more decisions than this -> stuck
+
+  /// The registry's specs are the defaults (one source); planner_registry_test checks that
+  /// McsbParamsFrom(the specs' defaults) equals McsbParams{}.
+  bool operator==(const McsbParams&) const = default;
 };
 
 const std::vector<ParamSpec>& McsbParamSpecs();

@@ -34,8 +34,8 @@ std::vector<PlannerInfo> RangeBugPlanners() {
   rows.push_back({"csb",
                   "Critical-SnakeBug: Critical-PointBug for a chain of point rakes (joint limit, "
                   "link sag, backtracking)",
-                  "A. K. Dutta, S. K. Debnath, S. K. Das, Path-Planning of Snake-Like Robot in "
-                  "Presence of Static Obstacles Using Critical-SnakeBug Algorithm, Advances in "
+                  "A. K. Dutta, S. K. Debnath, S. K. Das, \"Path-planning of snake-like robot in "
+                  "presence of static obstacles using Critical-SnakeBug algorithm\", Advances in "
                   "Computer, Communication and Control, 449-458",
                   CsbParamSpecs(), &Make<CsbPlanner>});
   return rows;

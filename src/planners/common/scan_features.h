@@ -38,6 +38,8 @@ struct FeatureParams {
   /// Steepest incidence on a wall still seen as one surface [rad]: a wall at range d seen at
   /// incidence phi jumps about d * dtheta * tan(phi) between beams (mcsb-reading.md M4).
   double max_incidence = DegToRad(80.0);
+
+  bool operator==(const FeatureParams&) const = default;
 };
 
 /// Whether the scan saw through the place p: the beams at p's bearing and on both sides of it

@@ -12,28 +12,15 @@
 #include <vector>
 
 #include "bench/summary_crowd.h"
+#include "bench/summary_numbers.h"
 #include "centibug/bench.h"
 
 namespace centibug::bench {
 namespace {
 
-std::optional<double> ParseNumber(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  try {
-    std::size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used != text.size() || !std::isfinite(value)) return std::nullopt;
-    return value;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using internal::Median;
+using internal::ParseNumber;
+using internal::Percent;
 
 // Nearest-rank percentile (p in (0, 100]).
 double Percentile(std::vector<double> v, double p) {
@@ -57,10 +44,6 @@ struct Group {
   std::vector<double> tc;         // successful runs
   std::vector<double> us_per_step;
 };
-
-std::string Percent(int part, int whole) {
-  return whole == 0 ? "-" : fmt::format("{:.1f}", 100.0 * part / whole);
-}
 
 int Count(const Group& g, const std::string& outcome) {
   const auto it = g.outcomes.find(outcome);

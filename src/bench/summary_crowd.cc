@@ -1,5 +1,7 @@
 #include "bench/summary_crowd.h"
 
+#include "bench/summary_numbers.h"
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -13,27 +15,8 @@
 namespace centibug::bench::internal {
 namespace {
 
-std::optional<double> Number(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  try {
-    std::size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used != text.size() || !std::isfinite(value)) return std::nullopt;
-    return value;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-std::string MedianText(std::vector<double> v, int digits) {
-  if (v.empty()) return "-";
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return fmt::format("{:.{}f}", n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]), digits);
-}
-
-std::string Percent(int part, int whole) {
-  return whole == 0 ? "-" : fmt::format("{:.1f}", 100.0 * part / whole);
+std::string MedianText(const std::vector<double>& v, int digits) {
+  return v.empty() ? "-" : fmt::format("{:.{}f}", Median(v), digits);
 }
 
 struct CrowdGroup {
@@ -74,7 +57,7 @@ std::string CrowdSection(const RunTable& table) {
     return it == at.end() ? std::string() : row[it->second];
   };
   auto count = [&](const CsvRow& row, const char* name) {
-    return static_cast<int>(Number(cell(row, name)).value_or(0.0));
+    return static_cast<int>(ParseNumber(cell(row, name)).value_or(0.0));
   };
   using RunCase = std::vector<std::string>;  // scenario, variant, seed
   auto key = [&](const CsvRow& row) {
@@ -116,11 +99,13 @@ std::string CrowdSection(const RunTable& table) {
       g->self += count(row, "collisions_self");
       g->stat += hits - count(row, "collisions_moving") - count(row, "collisions_self");
       if (reached) {
-        if (const auto v = Number(cell(row, "sim_time_s"))) g->time.push_back(*v);
+        if (const auto v = ParseNumber(cell(row, "sim_time_s"))) g->time.push_back(*v);
       }
-      if (const auto v = Number(cell(row, "discomfort"))) g->discomfort.push_back(*v);
-      if (const auto v = Number(cell(row, "min_clearance_moving_m"))) g->min_moving.push_back(*v);
-      if (const auto v = Number(cell(row, "still_while_approached_s"))) {
+      if (const auto v = ParseNumber(cell(row, "discomfort"))) g->discomfort.push_back(*v);
+      if (const auto v = ParseNumber(cell(row, "min_clearance_moving_m"))) {
+        g->min_moving.push_back(*v);
+      }
+      if (const auto v = ParseNumber(cell(row, "still_while_approached_s"))) {
         g->still_approach.push_back(*v);
       }
     }

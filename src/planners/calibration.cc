@@ -16,11 +16,15 @@ const char* const kBaselineCitation =
 
 }  // namespace
 
-Decision StraightPlanner::Step(const Observation& observation) {
+Decision BlindPlanner::Step(const Observation& observation) {
   Decision decision;
+  decision.overlay.d_min = Distance(observation.rakes.front().position, goal_);
+  if (kind_ == Kind::kStill) {
+    decision.overlay.mode = "still";
+    return decision;  // kRunning, kStop: stand where it started until the run ends
+  }
   decision.overlay.mode = "straight";
   decision.overlay.target = goal_;
-  decision.overlay.d_min = Distance(observation.rakes.front().position, goal_);
   // Blind: no known points, so nothing ever blocks the way; the planners' own steering (turn
   // within the joint limit, creep forward when it stops the turn).
   const SteerResult result = SteerTo(observation, goal_, KnownPoints{}, SteerParams{});
@@ -35,13 +39,6 @@ Decision StraightPlanner::Step(const Observation& observation) {
   return decision;
 }
 
-Decision StillPlanner::Step(const Observation& observation) {
-  Decision decision;
-  decision.overlay.mode = "still";
-  decision.overlay.d_min = Distance(observation.rakes.front().position, goal_);
-  return decision;  // kRunning, kStop: stand where it started until the run ends
-}
-
 std::vector<PlannerInfo> CalibrationPlanners() {
   std::vector<PlannerInfo> rows;
   rows.push_back({"straight",
@@ -49,11 +46,15 @@ std::vector<PlannerInfo> CalibrationPlanners() {
                   "nothing)",
                   kBaselineCitation,
                   {},
-                  [](const PlannerParams&) { return std::make_unique<StraightPlanner>(); }});
+                  [](const PlannerParams&) {
+                    return std::make_unique<BlindPlanner>(BlindPlanner::Kind::kStraight);
+                  }});
   rows.push_back({"still", "calibration: never moves (is it hit where it stands?)",
                   kBaselineCitation,
                   {},
-                  [](const PlannerParams&) { return std::make_unique<StillPlanner>(); }});
+                  [](const PlannerParams&) {
+                    return std::make_unique<BlindPlanner>(BlindPlanner::Kind::kStill);
+                  }});
   for (PlannerInfo& row : rows) row.calibration = true;
   return rows;
 }

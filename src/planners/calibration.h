@@ -19,21 +19,16 @@ namespace centibug::planners {
 /// Registry rows of `straight` and `still` (PlannerInfo::calibration set).
 std::vector<PlannerInfo> CalibrationPlanners();
 
-class StraightPlanner : public Planner {
+/// Both baselines: they know only the goal and their own head pose.
+class BlindPlanner : public Planner {
  public:
+  enum class Kind { kStraight, kStill };
+  explicit BlindPlanner(Kind kind) : kind_(kind) {}
   void Reset(const Problem& problem) override { goal_ = problem.goal; }
   Decision Step(const Observation& observation) override;
 
  private:
-  Vec2 goal_;
-};
-
-class StillPlanner : public Planner {
- public:
-  void Reset(const Problem& problem) override { goal_ = problem.goal; }
-  Decision Step(const Observation& observation) override;
-
- private:
+  Kind kind_;
   Vec2 goal_;
 };
 

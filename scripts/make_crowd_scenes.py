@@ -44,6 +44,10 @@ STEP = 0.4             # [s] sampling of the measure (the recordings' own)
 START_CLEAR = 1.5      # [m] nobody this close to the start head at t = 0
 WALL = 0.1             # [m] arena wall thickness
 EDGE = 0.5             # [m] start and goal this far inside the arena
+# [m] `entry_margin`: a track that begins during the run deeper than this inside the arena
+# is left out (the recording's tracker found the person mid-scene, or a missed sample split
+# the track): replayed, that pedestrian would appear out of nothing, perhaps on the robot.
+ENTRY_MARGIN = 1.0
 
 # Arena per recording [m]: hotel's recorded area is only about 7.6 m wide.
 RECORDINGS = {
@@ -51,7 +55,7 @@ RECORDINGS = {
     "hotel": {"file": "pedestrians/biwi_hotel.txt", "size": (7.0, 10.0), "count": 30},
 }
 ROUTES = ("up", "right", "down", "left")
-TIERS = ((0.5, 2.0), (2.0, 4.0), (4.0, 1e9))  # mean pedestrians in the arena, [lo, hi)
+TIERS = ((0.5, 1.5), (1.5, 3.0), (3.0, 1e9))  # mean pedestrians in the arena, [lo, hi)
 
 
 def load_tracks(path):
@@ -88,12 +92,17 @@ def route(size, name):
 
 def window_crowd(tracks, region, offset):
     """The pedestrians of a window as MakeCrowd selects them (src/motion/crowd.cc): tracks of
-    two samples or more with a sample inside the region at t >= offset, in first-appearance
-    order; returned shifted into arena coordinates and arena time."""
+    two samples or more with a sample inside the region at t >= offset, less those that
+    begin after the offset deeper than ENTRY_MARGIN inside it, in first-appearance order;
+    returned shifted into arena coordinates and arena time."""
     x0, y0, x1, y1 = region
+    m = ENTRY_MARGIN
     kept = []
     for pid, samples in tracks:
         if len(samples) < 2:
+            continue
+        t_first, x_first, y_first = samples[0]
+        if t_first > offset and x0 + m <= x_first <= x1 - m and y0 + m <= y_first <= y1 - m:
             continue
         later = samples[samples[:, 0] >= offset]
         inside = ((later[:, 1] >= x0) & (later[:, 1] <= x1) & (later[:, 2] >= y0) &
@@ -241,6 +250,7 @@ def recorded_yaml(name, index, c):
         f"      translate: [{num(-x0)}, {num(-y0)}]",
         f"      region: [{num(x0)}, {num(y0)}, {num(x1)}, {num(y1)}]",
         f"      max_pedestrians: {c['needed']}",
+        f"      entry_margin: {num(ENTRY_MARGIN)}",
     ]
     return "\n".join(lines) + "\n" + task_yaml(start, heading, goal)
 

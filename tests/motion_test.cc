@@ -327,5 +327,25 @@ TEST(Crowd, SelectsTransformsAndLimits) {
   EXPECT_THROW(MakeCrowd(tracks, options), std::invalid_argument);
 }
 
+TEST(Crowd, EntryMarginLeavesOutPedestriansThatAppearInside) {
+  const std::vector<Track> tracks = {
+      Track{1, {{2.0, {5, 5}}, {3.0, {6, 5}}}},    // appears mid-region during the run
+      Track{2, {{2.0, {0.5, 5}}, {3.0, {1, 5}}}},  // appears within 1 m of the border
+      Track{3, {{-1.0, {5, 5}}, {3.0, {6, 5}}}},   // already there at t = 0
+      Track{4, {{2.0, {-2, 5}}, {6.0, {2, 5}}}},   // walks in from outside
+  };
+  CrowdOptions options;
+  options.region = Aabb{{0, 0}, {10, 10}};
+  EXPECT_EQ(MakeCrowd(tracks, options).size(), 4u);
+  options.entry_margin = 1.0;
+  const std::vector<MovingDisc> discs = MakeCrowd(tracks, options);
+  ASSERT_EQ(discs.size(), 3u);
+  for (const MovingDisc& disc : discs) EXPECT_NE(disc.pedestrian_id, 1);
+  options.entry_margin = 6.0;  // no inner box left: nothing is left out
+  EXPECT_EQ(MakeCrowd(tracks, options).size(), 4u);
+  options.entry_margin = -1.0;
+  EXPECT_THROW(MakeCrowd(tracks, options), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace centibug

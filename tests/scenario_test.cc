@@ -484,6 +484,9 @@ TEST(MovingObstacles, CrowdKeysAreCheckedAgainstARealFile) {
       {"max_pedestrians: 2.5}", 4, "world.crowds[0].max_pedestrians", "expected an integer"},
       {"time_offset: 100000}", 4, "world.crowds[0]", "no pedestrian"},
       {"translate: [1]}", 4, "world.crowds[0].translate", "2 numbers"},
+      {"entry_margin: 1}", 4, "world.crowds[0].entry_margin", "needs a `region`"},
+      {"region: [0, 0, 10, 10], entry_margin: -1}", 4, "world.crowds[0].entry_margin",
+       "must be in [0, 10]"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.entry);

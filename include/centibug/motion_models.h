@@ -95,6 +95,11 @@ struct CrowdOptions {
   Vec2 translate;  ///< [m], added after the rotation
   /// Keep only the first N tracks by first appearance (then pedestrian id); nullopt = all.
   std::optional<int> max_pedestrians;
+  /// With a region: leave out a track that begins during the run (its first sample at a
+  /// simulation time > 0) farther than this inside the region's border [m]. A recording's
+  /// tracker finds people mid-scene, and a missed sample splits a track, so such a pedestrian
+  /// would appear out of nothing, perhaps on top of the robot. nullopt = keep them.
+  std::optional<double> entry_margin;
 };
 
 struct MovingDisc {

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-7, -3, 3, 7] from t = 80 s; the robot crosses up. Measured: 0.58 pedestrians in the arena on average
+# [-6, 3, 4, 13] from t = 20 s; the robot crosses up. Measured: 0.55 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_00
-description: "eth pedestrians, window from 80 s, crossing up, 0.6 in the arena on average"
+description: "eth pedestrians, window from 20 s, crossing up, 0.6 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 80
-      translate: [7, 3]
-      region: [-7, -3, 3, 7]
-      max_pedestrians: 55
+      time_offset: 20
+      translate: [6, -3]
+      region: [-6, 3, 4, 13]
+      max_pedestrians: 38
+      entry_margin: 1
 task:
   start: {x: 5, y: 0.5, heading_deg: 90}
   goal: [5, 9.5]

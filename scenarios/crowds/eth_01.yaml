@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [2, -2, 12, 8] from t = 60 s; the robot crosses right. Measured: 0.72 pedestrians in the arena on average
+# [-6, 0, 4, 10] from t = 20 s; the robot crosses right. Measured: 0.65 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_01
-description: "eth pedestrians, window from 60 s, crossing right, 0.7 in the arena on average"
+description: "eth pedestrians, window from 20 s, crossing right, 0.6 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 60
-      translate: [-2, 2]
-      region: [2, -2, 12, 8]
-      max_pedestrians: 68
+      time_offset: 20
+      translate: [6, 0]
+      region: [-6, 0, 4, 10]
+      max_pedestrians: 45
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [9.5, 5]

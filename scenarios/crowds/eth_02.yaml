@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-4, -1, 6, 9] from t = 40 s; the robot crosses down. Measured: 0.87 pedestrians in the arena on average
+# [4, -2, 14, 8] from t = 0 s; the robot crosses down. Measured: 0.75 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_02
-description: "eth pedestrians, window from 40 s, crossing down, 0.9 in the arena on average"
+description: "eth pedestrians, window from 0 s, crossing down, 0.8 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 40
-      translate: [4, 1]
-      region: [-4, -1, 6, 9]
-      max_pedestrians: 76
+      time_offset: 0
+      translate: [-4, 2]
+      region: [4, -2, 14, 8]
+      max_pedestrians: 32
+      entry_margin: 1
 task:
   start: {x: 5, y: 9.5, heading_deg: -90}
   goal: [5, 0.5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-6, -2, 4, 8] from t = 100 s; the robot crosses left. Measured: 1.02 pedestrians in the arena on average
+# [-3, 3, 7, 13] from t = 100 s; the robot crosses left. Measured: 0.85 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_03
-description: "eth pedestrians, window from 100 s, crossing left, 1.0 in the arena on average"
+description: "eth pedestrians, window from 100 s, crossing left, 0.8 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -15,9 +15,10 @@ world:
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
       time_offset: 100
-      translate: [6, 2]
-      region: [-6, -2, 4, 8]
-      max_pedestrians: 64
+      translate: [3, -3]
+      region: [-3, 3, 7, 13]
+      max_pedestrians: 53
+      entry_margin: 1
 task:
   start: {x: 9.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-6, 0, 4, 10] from t = 0 s; the robot crosses up. Measured: 1.17 pedestrians in the arena on average
+# [-3, -3, 7, 7] from t = 20 s; the robot crosses up. Measured: 0.95 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_04
-description: "eth pedestrians, window from 0 s, crossing up, 1.2 in the arena on average"
+description: "eth pedestrians, window from 20 s, crossing up, 0.9 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 0
-      translate: [6, 0]
-      region: [-6, 0, 4, 10]
-      max_pedestrians: 69
+      time_offset: 20
+      translate: [3, 3]
+      region: [-3, -3, 7, 7]
+      max_pedestrians: 55
+      entry_margin: 1
 task:
   start: {x: 5, y: 0.5, heading_deg: 90}
   goal: [5, 9.5]

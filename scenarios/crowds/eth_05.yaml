@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-2, 3, 8, 13] from t = 160 s; the robot crosses right. Measured: 1.32 pedestrians in the arena on average
+# [-1, -3, 9, 7] from t = 40 s; the robot crosses right. Measured: 1.05 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_05
-description: "eth pedestrians, window from 160 s, crossing right, 1.3 in the arena on average"
+description: "eth pedestrians, window from 40 s, crossing right, 1.0 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 160
-      translate: [2, -3]
-      region: [-2, 3, 8, 13]
-      max_pedestrians: 91
+      time_offset: 40
+      translate: [1, 3]
+      region: [-1, -3, 9, 7]
+      max_pedestrians: 66
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [9.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [3, -2, 13, 8] from t = 160 s; the robot crosses down. Measured: 1.47 pedestrians in the arena on average
+# [-3, -1, 7, 9] from t = 80 s; the robot crosses down. Measured: 1.15 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_06
-description: "eth pedestrians, window from 160 s, crossing down, 1.5 in the arena on average"
+description: "eth pedestrians, window from 80 s, crossing down, 1.1 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 160
-      translate: [-3, 2]
-      region: [3, -2, 13, 8]
-      max_pedestrians: 102
+      time_offset: 80
+      translate: [3, 1]
+      region: [-3, -1, 7, 9]
+      max_pedestrians: 51
+      entry_margin: 1
 task:
   start: {x: 5, y: 9.5, heading_deg: -90}
   goal: [5, 0.5]

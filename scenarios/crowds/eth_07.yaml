@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-1, 2, 9, 12] from t = 40 s; the robot crosses left. Measured: 1.61 pedestrians in the arena on average
+# [3, -3, 13, 7] from t = 80 s; the robot crosses left. Measured: 1.24 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_07
-description: "eth pedestrians, window from 40 s, crossing left, 1.6 in the arena on average"
+description: "eth pedestrians, window from 80 s, crossing left, 1.2 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 40
-      translate: [1, -2]
-      region: [-1, 2, 9, 12]
-      max_pedestrians: 77
+      time_offset: 80
+      translate: [-3, 3]
+      region: [3, -3, 13, 7]
+      max_pedestrians: 64
+      entry_margin: 1
 task:
   start: {x: 9.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

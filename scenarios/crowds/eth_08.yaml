@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [0, 0, 10, 10] from t = 200 s; the robot crosses up. Measured: 1.77 pedestrians in the arena on average
+# [2, -3, 12, 7] from t = 160 s; the robot crosses up. Measured: 1.35 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_08
-description: "eth pedestrians, window from 200 s, crossing up, 1.8 in the arena on average"
+description: "eth pedestrians, window from 160 s, crossing up, 1.3 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 200
-      translate: [0, 0]
-      region: [0, 0, 10, 10]
-      max_pedestrians: 97
+      time_offset: 160
+      translate: [-2, 3]
+      region: [2, -3, 12, 7]
+      max_pedestrians: 93
+      entry_margin: 1
 task:
   start: {x: 5, y: 0.5, heading_deg: 90}
   goal: [5, 9.5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-2, -3, 8, 7] from t = 220 s; the robot crosses right. Measured: 1.91 pedestrians in the arena on average
+# [2, -4, 12, 6] from t = 120 s; the robot crosses right. Measured: 1.44 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_09
-description: "eth pedestrians, window from 220 s, crossing right, 1.9 in the arena on average"
+description: "eth pedestrians, window from 120 s, crossing right, 1.4 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 220
-      translate: [2, 3]
-      region: [-2, -3, 8, 7]
-      max_pedestrians: 102
+      time_offset: 120
+      translate: [-2, 4]
+      region: [2, -4, 12, 6]
+      max_pedestrians: 61
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [9.5, 5]

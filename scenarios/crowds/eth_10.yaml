@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-2, 1, 8, 11] from t = 140 s; the robot crosses up. Measured: 2.10 pedestrians in the arena on average
+# [1, -1, 11, 9] from t = 40 s; the robot crosses up. Measured: 1.57 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_10
-description: "eth pedestrians, window from 140 s, crossing up, 2.1 in the arena on average"
+description: "eth pedestrians, window from 40 s, crossing up, 1.6 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 140
-      translate: [2, -1]
-      region: [-2, 1, 8, 11]
-      max_pedestrians: 88
+      time_offset: 40
+      translate: [-1, 1]
+      region: [1, -1, 11, 9]
+      max_pedestrians: 68
+      entry_margin: 1
 task:
   start: {x: 5, y: 0.5, heading_deg: 90}
   goal: [5, 9.5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-7, -1, 3, 9] from t = 280 s; the robot crosses right. Measured: 2.30 pedestrians in the arena on average
+# [0, 0, 10, 10] from t = 100 s; the robot crosses right. Measured: 1.72 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_11
-description: "eth pedestrians, window from 280 s, crossing right, 2.3 in the arena on average"
+description: "eth pedestrians, window from 100 s, crossing right, 1.7 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 280
-      translate: [7, 1]
-      region: [-7, -1, 3, 9]
-      max_pedestrians: 161
+      time_offset: 100
+      translate: [0, 0]
+      region: [0, 0, 10, 10]
+      max_pedestrians: 62
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [9.5, 5]

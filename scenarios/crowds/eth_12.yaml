@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [0, 0, 10, 10] from t = 0 s; the robot crosses down. Measured: 2.49 pedestrians in the arena on average
+# [-2, -3, 8, 7] from t = 220 s; the robot crosses down. Measured: 1.87 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_12
-description: "eth pedestrians, window from 0 s, crossing down, 2.5 in the arena on average"
+description: "eth pedestrians, window from 220 s, crossing down, 1.9 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 0
-      translate: [0, 0]
-      region: [0, 0, 10, 10]
-      max_pedestrians: 76
+      time_offset: 220
+      translate: [2, 3]
+      region: [-2, -3, 8, 7]
+      max_pedestrians: 96
+      entry_margin: 1
 task:
   start: {x: 5, y: 9.5, heading_deg: -90}
   goal: [5, 0.5]

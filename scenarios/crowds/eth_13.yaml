@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [0, -2, 10, 8] from t = 240 s; the robot crosses left. Measured: 2.69 pedestrians in the arena on average
+# [1, -2, 11, 8] from t = 140 s; the robot crosses left. Measured: 2.02 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_13
-description: "eth pedestrians, window from 240 s, crossing left, 2.7 in the arena on average"
+description: "eth pedestrians, window from 140 s, crossing left, 2.0 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 240
-      translate: [0, 2]
-      region: [0, -2, 10, 8]
-      max_pedestrians: 147
+      time_offset: 140
+      translate: [-1, 2]
+      region: [1, -2, 11, 8]
+      max_pedestrians: 86
+      entry_margin: 1
 task:
   start: {x: 9.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

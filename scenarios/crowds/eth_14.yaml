@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-6, 1, 4, 11] from t = 360 s; the robot crosses up. Measured: 2.89 pedestrians in the arena on average
+# [0, -2, 10, 8] from t = 220 s; the robot crosses up. Measured: 2.16 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_14
-description: "eth pedestrians, window from 360 s, crossing up, 2.9 in the arena on average"
+description: "eth pedestrians, window from 220 s, crossing up, 2.2 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 360
-      translate: [6, -1]
-      region: [-6, 1, 4, 11]
-      max_pedestrians: 120
+      time_offset: 220
+      translate: [0, 2]
+      region: [0, -2, 10, 8]
+      max_pedestrians: 113
+      entry_margin: 1
 task:
   start: {x: 5, y: 0.5, heading_deg: 90}
   goal: [5, 9.5]

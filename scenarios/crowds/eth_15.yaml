@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-1, -4, 9, 6] from t = 380 s; the robot crosses right. Measured: 3.09 pedestrians in the arena on average
+# [-1, -3, 9, 7] from t = 240 s; the robot crosses right. Measured: 2.31 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_15
-description: "eth pedestrians, window from 380 s, crossing right, 3.1 in the arena on average"
+description: "eth pedestrians, window from 240 s, crossing right, 2.3 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 380
-      translate: [1, 4]
-      region: [-1, -4, 9, 6]
-      max_pedestrians: 79
+      time_offset: 240
+      translate: [1, 3]
+      region: [-1, -3, 9, 7]
+      max_pedestrians: 120
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [9.5, 5]

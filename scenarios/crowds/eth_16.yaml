@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-5, 1, 5, 11] from t = 340 s; the robot crosses down. Measured: 3.28 pedestrians in the arena on average
+# [-3, -2, 7, 8] from t = 340 s; the robot crosses down. Measured: 2.46 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_16
-description: "eth pedestrians, window from 340 s, crossing down, 3.3 in the arena on average"
+description: "eth pedestrians, window from 340 s, crossing down, 2.5 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -15,9 +15,10 @@ world:
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
       time_offset: 340
-      translate: [5, -1]
-      region: [-5, 1, 5, 11]
-      max_pedestrians: 141
+      translate: [3, 2]
+      region: [-3, -2, 7, 8]
+      max_pedestrians: 99
+      entry_margin: 1
 task:
   start: {x: 5, y: 9.5, heading_deg: -90}
   goal: [5, 0.5]

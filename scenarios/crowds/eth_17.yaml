@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-5, 0, 5, 10] from t = 380 s; the robot crosses left. Measured: 3.48 pedestrians in the arena on average
+# [1, -3, 11, 7] from t = 280 s; the robot crosses left. Measured: 2.60 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_17
-description: "eth pedestrians, window from 380 s, crossing left, 3.5 in the arena on average"
+description: "eth pedestrians, window from 280 s, crossing left, 2.6 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 380
-      translate: [5, 0]
-      region: [-5, 0, 5, 10]
-      max_pedestrians: 100
+      time_offset: 280
+      translate: [-1, 3]
+      region: [1, -3, 11, 7]
+      max_pedestrians: 140
+      entry_margin: 1
 task:
   start: {x: 9.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

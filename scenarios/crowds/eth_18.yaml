@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [3, -1, 13, 9] from t = 300 s; the robot crosses up. Measured: 3.68 pedestrians in the arena on average
+# [-3, -3, 7, 7] from t = 360 s; the robot crosses up. Measured: 2.76 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_18
-description: "eth pedestrians, window from 300 s, crossing up, 3.7 in the arena on average"
+description: "eth pedestrians, window from 360 s, crossing up, 2.8 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 300
-      translate: [-3, 1]
-      region: [3, -1, 13, 9]
-      max_pedestrians: 165
+      time_offset: 360
+      translate: [3, 3]
+      region: [-3, -3, 7, 7]
+      max_pedestrians: 87
+      entry_margin: 1
 task:
   start: {x: 5, y: 0.5, heading_deg: 90}
   goal: [5, 9.5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-3, -2, 7, 8] from t = 380 s; the robot crosses up. Measured: 4.09 pedestrians in the arena on average
+# [-2, -3, 8, 7] from t = 320 s; the robot crosses up. Measured: 3.12 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_20
-description: "eth pedestrians, window from 380 s, crossing up, 4.1 in the arena on average"
+description: "eth pedestrians, window from 320 s, crossing up, 3.1 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 380
-      translate: [3, 2]
-      region: [-3, -2, 7, 8]
-      max_pedestrians: 100
+      time_offset: 320
+      translate: [2, 3]
+      region: [-2, -3, 8, 7]
+      max_pedestrians: 128
+      entry_margin: 1
 task:
   start: {x: 5, y: 0.5, heading_deg: 90}
   goal: [5, 9.5]

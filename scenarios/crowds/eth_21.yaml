@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-3, 1, 7, 11] from t = 360 s; the robot crosses right. Measured: 4.27 pedestrians in the arena on average
+# [0, -2, 10, 8] from t = 300 s; the robot crosses right. Measured: 3.37 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_21
-description: "eth pedestrians, window from 360 s, crossing right, 4.3 in the arena on average"
+description: "eth pedestrians, window from 300 s, crossing right, 3.4 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 360
-      translate: [3, -1]
-      region: [-3, 1, 7, 11]
-      max_pedestrians: 127
+      time_offset: 300
+      translate: [0, 2]
+      region: [0, -2, 10, 8]
+      max_pedestrians: 146
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [9.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [-2, -1, 8, 9] from t = 380 s; the robot crosses down. Measured: 4.46 pedestrians in the arena on average
+# [1, 2, 11, 12] from t = 300 s; the robot crosses down. Measured: 3.62 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_22
-description: "eth pedestrians, window from 380 s, crossing down, 4.5 in the arena on average"
+description: "eth pedestrians, window from 300 s, crossing down, 3.6 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 380
-      translate: [2, 1]
-      region: [-2, -1, 8, 9]
-      max_pedestrians: 101
+      time_offset: 300
+      translate: [-1, -2]
+      region: [1, 2, 11, 12]
+      max_pedestrians: 147
+      entry_margin: 1
 task:
   start: {x: 5, y: 9.5, heading_deg: -90}
   goal: [5, 0.5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [4, -3, 14, 7] from t = 320 s; the robot crosses left. Measured: 4.65 pedestrians in the arena on average
+# [0, -1, 10, 9] from t = 340 s; the robot crosses left. Measured: 3.84 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_23
-description: "eth pedestrians, window from 320 s, crossing left, 4.6 in the arena on average"
+description: "eth pedestrians, window from 340 s, crossing left, 3.8 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 320
-      translate: [-4, 3]
-      region: [4, -3, 14, 7]
-      max_pedestrians: 159
+      time_offset: 340
+      translate: [0, 1]
+      region: [0, -1, 10, 9]
+      max_pedestrians: 116
+      entry_margin: 1
 task:
   start: {x: 9.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [2, -1, 12, 9] from t = 340 s; the robot crosses up. Measured: 4.84 pedestrians in the arena on average
+# [0, 3, 10, 13] from t = 320 s; the robot crosses up. Measured: 4.07 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_24
-description: "eth pedestrians, window from 340 s, crossing up, 4.8 in the arena on average"
+description: "eth pedestrians, window from 320 s, crossing up, 4.1 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 340
-      translate: [-2, 1]
-      region: [2, -1, 12, 9]
-      max_pedestrians: 136
+      time_offset: 320
+      translate: [0, -3]
+      region: [0, 3, 10, 13]
+      max_pedestrians: 138
+      entry_margin: 1
 task:
   start: {x: 5, y: 0.5, heading_deg: 90}
   goal: [5, 9.5]

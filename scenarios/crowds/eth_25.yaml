@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [2, -1, 12, 9] from t = 320 s; the robot crosses right. Measured: 5.01 pedestrians in the arena on average
+# [0, -2, 10, 8] from t = 380 s; the robot crosses right. Measured: 4.31 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_25
-description: "eth pedestrians, window from 320 s, crossing right, 5.0 in the arena on average"
+description: "eth pedestrians, window from 380 s, crossing right, 4.3 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 320
-      translate: [-2, 1]
-      region: [2, -1, 12, 9]
-      max_pedestrians: 157
+      time_offset: 380
+      translate: [0, 2]
+      region: [0, -2, 10, 8]
+      max_pedestrians: 92
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [9.5, 5]

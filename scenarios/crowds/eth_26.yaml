@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [4, 3, 14, 13] from t = 340 s; the robot crosses down. Measured: 5.31 pedestrians in the arena on average
+# [3, -3, 13, 7] from t = 340 s; the robot crosses down. Measured: 4.59 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_26
-description: "eth pedestrians, window from 340 s, crossing down, 5.3 in the arena on average"
+description: "eth pedestrians, window from 340 s, crossing down, 4.6 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -15,9 +15,10 @@ world:
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
       time_offset: 340
-      translate: [-4, -3]
-      region: [4, 3, 14, 13]
-      max_pedestrians: 143
+      translate: [-3, 3]
+      region: [3, -3, 13, 7]
+      max_pedestrians: 123
+      entry_margin: 1
 task:
   start: {x: 5, y: 9.5, heading_deg: -90}
   goal: [5, 0.5]

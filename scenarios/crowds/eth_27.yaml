@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [3, 2, 13, 12] from t = 340 s; the robot crosses left. Measured: 5.40 pedestrians in the arena on average
+# [3, -3, 13, 7] from t = 360 s; the robot crosses up. Measured: 4.76 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_27
-description: "eth pedestrians, window from 340 s, crossing left, 5.4 in the arena on average"
+description: "eth pedestrians, window from 360 s, crossing up, 4.8 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,13 +14,14 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 340
-      translate: [-3, -2]
-      region: [3, 2, 13, 12]
-      max_pedestrians: 137
+      time_offset: 360
+      translate: [-3, 3]
+      region: [3, -3, 13, 7]
+      max_pedestrians: 109
+      entry_margin: 1
 task:
-  start: {x: 9.5, y: 5, heading_deg: 180}
-  goal: [0.5, 5]
+  start: {x: 5, y: 0.5, heading_deg: 90}
+  goal: [5, 9.5]
 planner:
   type: mcsb
 sim:

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "eth" (Pellegrini et al. 2009)
 # replayed over a walled 10 x 10 m arena; recording window
-# [3, -2, 13, 8] from t = 320 s; the robot crosses down. Measured: 5.41 pedestrians in the arena on average
+# [3, -2, 13, 8] from t = 280 s; the robot crosses up. Measured: 3.02 pedestrians in the arena on average
 # over the first 70 s.
 name: eth_28
-description: "eth pedestrians, window from 320 s, crossing down, 5.4 in the arena on average"
+description: "eth pedestrians, window from 280 s, crossing up, 3.0 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [5, -0.05], size: [10.2, 0.1]}
@@ -14,13 +14,14 @@ world:
     - type: eth
       file: data:pedestrians/biwi_eth.txt
       radius: 0.25
-      time_offset: 320
+      time_offset: 280
       translate: [-3, 2]
       region: [3, -2, 13, 8]
-      max_pedestrians: 156
+      max_pedestrians: 149
+      entry_margin: 1
 task:
-  start: {x: 5, y: 9.5, heading_deg: -90}
-  goal: [5, 0.5]
+  start: {x: 5, y: 0.5, heading_deg: 90}
+  goal: [5, 9.5]
 planner:
   type: mcsb
 sim:

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-4, -6, 3, 4] from t = 200 s; the robot crosses down. Measured: 0.88 pedestrians in the arena on average
+# [-3, -7, 4, 3] from t = 80 s; the robot crosses down. Measured: 0.75 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_02
-description: "hotel pedestrians, window from 200 s, crossing down, 0.9 in the arena on average"
+description: "hotel pedestrians, window from 80 s, crossing down, 0.8 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 200
-      translate: [4, 6]
-      region: [-4, -6, 3, 4]
-      max_pedestrians: 42
+      time_offset: 80
+      translate: [3, 7]
+      region: [-3, -7, 4, 3]
+      max_pedestrians: 31
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 9.5, heading_deg: -90}
   goal: [3.5, 0.5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-4, -7, 3, 3] from t = 140 s; the robot crosses left. Measured: 1.02 pedestrians in the arena on average
+# [-3, -6, 4, 4] from t = 180 s; the robot crosses left. Measured: 0.85 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_03
-description: "hotel pedestrians, window from 140 s, crossing left, 1.0 in the arena on average"
+description: "hotel pedestrians, window from 180 s, crossing left, 0.9 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 140
-      translate: [4, 7]
-      region: [-4, -7, 3, 3]
-      max_pedestrians: 37
+      time_offset: 180
+      translate: [3, 6]
+      region: [-3, -6, 4, 4]
+      max_pedestrians: 28
+      entry_margin: 1
 task:
   start: {x: 6.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

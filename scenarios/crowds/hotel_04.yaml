@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -8, 4, 2] from t = 100 s; the robot crosses up. Measured: 1.17 pedestrians in the arena on average
+# [-4, -7, 3, 3] from t = 180 s; the robot crosses up. Measured: 0.95 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_04
-description: "hotel pedestrians, window from 100 s, crossing up, 1.2 in the arena on average"
+description: "hotel pedestrians, window from 180 s, crossing up, 0.9 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 100
-      translate: [3, 8]
-      region: [-3, -8, 4, 2]
-      max_pedestrians: 37
+      time_offset: 180
+      translate: [4, 7]
+      region: [-4, -7, 3, 3]
+      max_pedestrians: 33
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 0.5, heading_deg: 90}
   goal: [3.5, 9.5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-4, -11, 3, -1] from t = 40 s; the robot crosses right. Measured: 1.32 pedestrians in the arena on average
+# [-4, -9, 3, 1] from t = 100 s; the robot crosses right. Measured: 1.05 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_05
-description: "hotel pedestrians, window from 40 s, crossing right, 1.3 in the arena on average"
+description: "hotel pedestrians, window from 100 s, crossing right, 1.0 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 40
-      translate: [4, 11]
-      region: [-4, -11, 3, -1]
-      max_pedestrians: 49
+      time_offset: 100
+      translate: [4, 9]
+      region: [-4, -9, 3, 1]
+      max_pedestrians: 24
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [6.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-4, -8, 3, 2] from t = 540 s; the robot crosses down. Measured: 1.47 pedestrians in the arena on average
+# [-3, -11, 4, -1] from t = 0 s; the robot crosses down. Measured: 1.15 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_06
-description: "hotel pedestrians, window from 540 s, crossing down, 1.5 in the arena on average"
+description: "hotel pedestrians, window from 0 s, crossing down, 1.1 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 540
-      translate: [4, 8]
-      region: [-4, -8, 3, 2]
-      max_pedestrians: 58
+      time_offset: 0
+      translate: [3, 11]
+      region: [-3, -11, 4, -1]
+      max_pedestrians: 51
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 9.5, heading_deg: -90}
   goal: [3.5, 0.5]

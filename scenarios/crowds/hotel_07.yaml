@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -10, 4, 0] from t = 40 s; the robot crosses left. Measured: 1.63 pedestrians in the arena on average
+# [-4, -11, 3, -1] from t = 480 s; the robot crosses left. Measured: 1.24 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_07
-description: "hotel pedestrians, window from 40 s, crossing left, 1.6 in the arena on average"
+description: "hotel pedestrians, window from 480 s, crossing left, 1.2 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 40
-      translate: [3, 10]
-      region: [-3, -10, 4, 0]
-      max_pedestrians: 65
+      time_offset: 480
+      translate: [4, 11]
+      region: [-4, -11, 3, -1]
+      max_pedestrians: 35
+      entry_margin: 1
 task:
   start: {x: 6.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -6, 4, 4] from t = 220 s; the robot crosses up. Measured: 1.77 pedestrians in the arena on average
+# [-3, -10, 4, 0] from t = 320 s; the robot crosses up. Measured: 1.35 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_08
-description: "hotel pedestrians, window from 220 s, crossing up, 1.8 in the arena on average"
+description: "hotel pedestrians, window from 320 s, crossing up, 1.3 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 220
-      translate: [3, 6]
-      region: [-3, -6, 4, 4]
-      max_pedestrians: 41
+      time_offset: 320
+      translate: [3, 10]
+      region: [-3, -10, 4, 0]
+      max_pedestrians: 58
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 0.5, heading_deg: 90}
   goal: [3.5, 9.5]

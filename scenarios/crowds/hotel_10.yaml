@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -8, 4, 2] from t = 220 s; the robot crosses up. Measured: 2.10 pedestrians in the arena on average
+# [-3, -7, 4, 3] from t = 220 s; the robot crosses up. Measured: 1.56 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_10
-description: "hotel pedestrians, window from 220 s, crossing up, 2.1 in the arena on average"
+description: "hotel pedestrians, window from 220 s, crossing up, 1.6 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -15,9 +15,10 @@ world:
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
       time_offset: 220
-      translate: [3, 8]
-      region: [-3, -8, 4, 2]
-      max_pedestrians: 43
+      translate: [3, 7]
+      region: [-3, -7, 4, 3]
+      max_pedestrians: 29
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 0.5, heading_deg: 90}
   goal: [3.5, 9.5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -11, 4, -1] from t = 320 s; the robot crosses right. Measured: 2.30 pedestrians in the arena on average
+# [-4, -8, 3, 2] from t = 40 s; the robot crosses right. Measured: 1.71 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_11
-description: "hotel pedestrians, window from 320 s, crossing right, 2.3 in the arena on average"
+description: "hotel pedestrians, window from 40 s, crossing right, 1.7 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 320
-      translate: [3, 11]
-      region: [-3, -11, 4, -1]
-      max_pedestrians: 80
+      time_offset: 40
+      translate: [4, 8]
+      region: [-4, -8, 3, 2]
+      max_pedestrians: 35
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [6.5, 5]

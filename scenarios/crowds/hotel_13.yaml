@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -7, 4, 3] from t = 20 s; the robot crosses left. Measured: 2.68 pedestrians in the arena on average
+# [-3, -8, 4, 2] from t = 480 s; the robot crosses left. Measured: 1.98 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_13
-description: "hotel pedestrians, window from 20 s, crossing left, 2.7 in the arena on average"
+description: "hotel pedestrians, window from 480 s, crossing left, 2.0 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 20
-      translate: [3, 7]
-      region: [-3, -7, 4, 3]
-      max_pedestrians: 65
+      time_offset: 480
+      translate: [3, 8]
+      region: [-3, -8, 4, 2]
+      max_pedestrians: 46
+      entry_margin: 1
 task:
   start: {x: 6.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -11, 4, -1] from t = 400 s; the robot crosses up. Measured: 2.90 pedestrians in the arena on average
+# [-3, -11, 4, -1] from t = 400 s; the robot crosses up. Measured: 2.12 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_14
-description: "hotel pedestrians, window from 400 s, crossing up, 2.9 in the arena on average"
+description: "hotel pedestrians, window from 400 s, crossing up, 2.1 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -17,7 +17,8 @@ world:
       time_offset: 400
       translate: [3, 11]
       region: [-3, -11, 4, -1]
-      max_pedestrians: 81
+      max_pedestrians: 58
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 0.5, heading_deg: 90}
   goal: [3.5, 9.5]

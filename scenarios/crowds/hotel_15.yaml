@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-4, -10, 3, 0] from t = 600 s; the robot crosses right. Measured: 3.11 pedestrians in the arena on average
+# [-4, -10, 3, 0] from t = 620 s; the robot crosses right. Measured: 2.26 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_15
-description: "hotel pedestrians, window from 600 s, crossing right, 3.1 in the arena on average"
+description: "hotel pedestrians, window from 620 s, crossing right, 2.3 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 600
+      time_offset: 620
       translate: [4, 10]
       region: [-4, -10, 3, 0]
-      max_pedestrians: 51
+      max_pedestrians: 37
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [6.5, 5]

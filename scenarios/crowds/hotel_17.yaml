@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -9, 4, 1] from t = 400 s; the robot crosses left. Measured: 3.46 pedestrians in the arena on average
+# [-4, -8, 3, 2] from t = 600 s; the robot crosses left. Measured: 2.54 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_17
-description: "hotel pedestrians, window from 400 s, crossing left, 3.5 in the arena on average"
+description: "hotel pedestrians, window from 600 s, crossing left, 2.5 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 400
-      translate: [3, 9]
-      region: [-3, -9, 4, 1]
-      max_pedestrians: 86
+      time_offset: 600
+      translate: [4, 8]
+      region: [-4, -8, 3, 2]
+      max_pedestrians: 46
+      entry_margin: 1
 task:
   start: {x: 6.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

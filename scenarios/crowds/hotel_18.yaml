@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-4, -9, 3, 1] from t = 600 s; the robot crosses up. Measured: 3.68 pedestrians in the arena on average
+# [-3, -6, 4, 4] from t = 620 s; the robot crosses up. Measured: 2.69 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_18
-description: "hotel pedestrians, window from 600 s, crossing up, 3.7 in the arena on average"
+description: "hotel pedestrians, window from 620 s, crossing up, 2.7 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 600
-      translate: [4, 9]
-      region: [-4, -9, 3, 1]
-      max_pedestrians: 52
+      time_offset: 620
+      translate: [3, 6]
+      region: [-3, -6, 4, 4]
+      max_pedestrians: 42
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 0.5, heading_deg: 90}
   goal: [3.5, 9.5]

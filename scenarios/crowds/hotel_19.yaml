@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -8, 4, 2] from t = 0 s; the robot crosses right. Measured: 3.72 pedestrians in the arena on average
+# [-4, -7, 3, 3] from t = 360 s; the robot crosses right. Measured: 2.81 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_19
-description: "hotel pedestrians, window from 0 s, crossing right, 3.7 in the arena on average"
+description: "hotel pedestrians, window from 360 s, crossing right, 2.8 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 0
-      translate: [3, 8]
-      region: [-3, -8, 4, 2]
-      max_pedestrians: 81
+      time_offset: 360
+      translate: [4, 7]
+      region: [-4, -7, 3, 3]
+      max_pedestrians: 57
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [6.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -8, 4, 2] from t = 620 s; the robot crosses down. Measured: 4.33 pedestrians in the arena on average
+# [-3, -9, 4, 1] from t = 360 s; the robot crosses down. Measured: 3.39 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_22
-description: "hotel pedestrians, window from 620 s, crossing down, 4.3 in the arena on average"
+description: "hotel pedestrians, window from 360 s, crossing down, 3.4 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 620
-      translate: [3, 8]
-      region: [-3, -8, 4, 2]
-      max_pedestrians: 59
+      time_offset: 360
+      translate: [3, 9]
+      region: [-3, -9, 4, 1]
+      max_pedestrians: 72
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 9.5, heading_deg: -90}
   goal: [3.5, 0.5]

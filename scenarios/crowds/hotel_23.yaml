@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -11, 4, -1] from t = 380 s; the robot crosses left. Measured: 4.51 pedestrians in the arena on average
+# [-3, -9, 4, 1] from t = 620 s; the robot crosses left. Measured: 3.55 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_23
-description: "hotel pedestrians, window from 380 s, crossing left, 4.5 in the arena on average"
+description: "hotel pedestrians, window from 620 s, crossing left, 3.5 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 380
-      translate: [3, 11]
-      region: [-3, -11, 4, -1]
-      max_pedestrians: 103
+      time_offset: 620
+      translate: [3, 9]
+      region: [-3, -9, 4, 1]
+      max_pedestrians: 53
+      entry_margin: 1
 task:
   start: {x: 6.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -6, 4, 4] from t = 380 s; the robot crosses right. Measured: 4.70 pedestrians in the arena on average
+# [-3, -9, 4, 1] from t = 600 s; the robot crosses right. Measured: 3.93 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_25
-description: "hotel pedestrians, window from 380 s, crossing right, 4.7 in the arena on average"
+description: "hotel pedestrians, window from 600 s, crossing right, 3.9 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 380
-      translate: [3, 6]
-      region: [-3, -6, 4, 4]
-      max_pedestrians: 116
+      time_offset: 600
+      translate: [3, 9]
+      region: [-3, -9, 4, 1]
+      max_pedestrians: 62
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [6.5, 5]

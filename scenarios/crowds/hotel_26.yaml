@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -11, 4, -1] from t = 360 s; the robot crosses down. Measured: 4.68 pedestrians in the arena on average
+# [-3, -7, 4, 3] from t = 620 s; the robot crosses down. Measured: 3.97 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_26
-description: "hotel pedestrians, window from 360 s, crossing down, 4.7 in the arena on average"
+description: "hotel pedestrians, window from 620 s, crossing down, 4.0 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 360
-      translate: [3, 11]
-      region: [-3, -11, 4, -1]
-      max_pedestrians: 95
+      time_offset: 620
+      translate: [3, 7]
+      region: [-3, -7, 4, 3]
+      max_pedestrians: 52
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 9.5, heading_deg: -90}
   goal: [3.5, 0.5]

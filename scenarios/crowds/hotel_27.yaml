@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -7, 4, 3] from t = 600 s; the robot crosses left. Measured: 5.05 pedestrians in the arena on average
+# [-3, -6, 4, 4] from t = 380 s; the robot crosses left. Measured: 4.09 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_27
-description: "hotel pedestrians, window from 600 s, crossing left, 5.1 in the arena on average"
+description: "hotel pedestrians, window from 380 s, crossing left, 4.1 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 600
-      translate: [3, 7]
-      region: [-3, -7, 4, 3]
-      max_pedestrians: 70
+      time_offset: 380
+      translate: [3, 6]
+      region: [-3, -6, 4, 4]
+      max_pedestrians: 94
+      entry_margin: 1
 task:
   start: {x: 6.5, y: 5, heading_deg: 180}
   goal: [0.5, 5]

@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -11, 4, -1] from t = 360 s; the robot crosses up. Measured: 4.68 pedestrians in the arena on average
+# [-3, -6, 4, 4] from t = 360 s; the robot crosses up. Measured: 3.22 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_28
-description: "hotel pedestrians, window from 360 s, crossing up, 4.7 in the arena on average"
+description: "hotel pedestrians, window from 360 s, crossing up, 3.2 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -15,9 +15,10 @@ world:
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
       time_offset: 360
-      translate: [3, 11]
-      region: [-3, -11, 4, -1]
-      max_pedestrians: 95
+      translate: [3, 6]
+      region: [-3, -6, 4, 4]
+      max_pedestrians: 73
+      entry_margin: 1
 task:
   start: {x: 3.5, y: 0.5, heading_deg: 90}
   goal: [3.5, 9.5]

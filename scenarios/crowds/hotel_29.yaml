@@ -1,9 +1,9 @@
 # Made by scripts/make_crowd_scenes.py: ETH BIWI "hotel" (Pellegrini et al. 2009)
 # replayed over a walled 7 x 10 m arena; recording window
-# [-3, -11, 4, -1] from t = 360 s; the robot crosses right. Measured: 4.68 pedestrians in the arena on average
+# [-3, -8, 4, 2] from t = 0 s; the robot crosses right. Measured: 3.10 pedestrians in the arena on average
 # over the first 70 s.
 name: hotel_29
-description: "hotel pedestrians, window from 360 s, crossing right, 4.7 in the arena on average"
+description: "hotel pedestrians, window from 0 s, crossing right, 3.1 in the arena on average"
 world:
   obstacles:
     - {type: rectangle, center: [3.5, -0.05], size: [7.2, 0.1]}
@@ -14,10 +14,11 @@ world:
     - type: eth
       file: data:pedestrians/biwi_hotel.txt
       radius: 0.25
-      time_offset: 360
-      translate: [3, 11]
-      region: [-3, -11, 4, -1]
-      max_pedestrians: 95
+      time_offset: 0
+      translate: [3, 8]
+      region: [-3, -8, 4, 2]
+      max_pedestrians: 60
+      entry_margin: 1
 task:
   start: {x: 0.5, y: 5, heading_deg: 0}
   goal: [6.5, 5]

@@ -15,8 +15,19 @@ bool Inside(Vec2 p, const Aabb& box) {
   return p.x >= box.min.x && p.x <= box.max.x && p.y >= box.min.y && p.y <= box.max.y;
 }
 
+// Whether the track begins during the run deeper than options.entry_margin inside the region.
+bool PopsUpInside(const Track& track, const CrowdOptions& options) {
+  if (!options.entry_margin || !options.region) return false;
+  const TrackSample& first = track.samples.front();
+  if (first.t - options.time_offset <= 0.0) return false;  // already there at t = 0
+  const double m = *options.entry_margin;
+  const Aabb inner{options.region->min + Vec2{m, m}, options.region->max - Vec2{m, m}};
+  return inner.min.x < inner.max.x && inner.min.y < inner.max.y && Inside(first.position, inner);
+}
+
 // Whether the track is in the run at all and, with a region, enters it during the run.
 bool Selected(const Track& track, const CrowdOptions& options) {
+  if (PopsUpInside(track, options)) return false;
   for (const TrackSample& s : track.samples) {
     if (s.t - options.time_offset < 0.0) continue;
     if (!options.region || Inside(s.position, *options.region)) return true;
@@ -40,6 +51,10 @@ std::vector<MovingDisc> MakeCrowd(const std::vector<Track>& tracks, const CrowdO
   }
   if (options.max_pedestrians && *options.max_pedestrians < 0) {
     throw std::invalid_argument("crowd: max_pedestrians must be >= 0");
+  }
+  if (options.entry_margin &&
+      !(*options.entry_margin >= 0.0 && std::isfinite(*options.entry_margin))) {
+    throw std::invalid_argument("crowd: entry_margin must be >= 0 and finite");
   }
   std::vector<const Track*> kept;
   for (const Track& track : tracks) {

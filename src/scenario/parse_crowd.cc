@@ -36,7 +36,7 @@ CrowdDef ParseCrowd(const Field& crowd, const std::string& base_dir, const LoadO
   def.type = type.String();
   if (def.type != "eth") type.Fail("unknown crowd type '" + ClipValue(def.type) + "' (expected: eth)");
   crowd.ExpectKeys({"type", "file", "radius", "time_offset", "translate", "rotate_deg", "region",
-                    "max_pedestrians"});
+                    "max_pedestrians", "entry_margin"});
   const Field file = crowd.Required("file");
   def.file = file.String();
   def.resolved = ExistingFile(file, base_dir, options, "pedestrian track");
@@ -53,6 +53,11 @@ CrowdDef ParseCrowd(const Field& crowd, const std::string& base_dir, const LoadO
   if (region) crowd_options.region = ParseRegion(*region);
   if (const std::optional<Field> max = crowd.Optional("max_pedestrians")) {
     crowd_options.max_pedestrians = static_cast<int>(max->Integer(1, 1000000));
+  }
+  if (const std::optional<Field> margin = crowd.Optional("entry_margin")) {
+    if (!region) margin->Fail("needs a `region` (the border it is measured from)");
+    crowd_options.entry_margin =
+        NumberOr(crowd, "entry_margin", 0.0, NonNegativeUpTo(kMaxRobotPart));
   }
 
   std::vector<Track> tracks;

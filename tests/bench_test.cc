@@ -683,7 +683,8 @@ TEST(BenchResults, CrowdSectionSetsApartTheCasesWhereStillIsHit) {
     CsvRow r(table.header.size());
     for (std::size_t c = 0; c < table.header.size(); ++c) {
       const std::string& h = table.header[c];
-      if (h == "planner") r[c] = planner;
+      if (h == "planner") r[c] = planner == "still" ? "wait" : planner;  // named, not typed
+      if (h == "planner_type") r[c] = planner;
       if (h == "family") r[c] = "crowd";
       if (h == "scenario") r[c] = scenario;
       if (h == "seed") r[c] = "1";
@@ -716,7 +717,7 @@ TEST(BenchResults, CrowdSectionSetsApartTheCasesWhereStillIsHit) {
   EXPECT_NE(md.find("| mcsb | 2 | 50.0 | 50.0 | 1 | 0 | 0 | 0 | 0 | 0 | 40.0 |", avoidable),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| still | 2 | 0.0 | 0.0 | 0 | 0 | 0 | 0 | 0 | 0 | - |", avoidable),
+  EXPECT_NE(md.find("| wait | 2 | 0.0 | 0.0 | 0 | 0 | 0 | 0 | 0 | 0 | - |", avoidable),
             std::string::npos)
       << md;
   // Without `still` runs there is no such section.

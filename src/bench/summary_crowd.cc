@@ -66,7 +66,10 @@ std::string CrowdSection(const RunTable& table) {
   std::set<RunCase> still_cases;
   std::set<RunCase> unavoidable;
   for (const CsvRow& row : table.rows) {
-    if (cell(row, "planner") != "still") continue;
+    // By type, so a suite entry {name: wait, type: still} counts too.
+    const std::string type = at.count("planner_type") != 0 ? cell(row, "planner_type")
+                                                           : cell(row, "planner");
+    if (type != "still") continue;
     still_cases.insert(key(row));
     if (cell(row, "outcome") == "collision" || count(row, "collisions") > 0) {
       unavoidable.insert(key(row));
@@ -112,7 +115,7 @@ std::string CrowdSection(const RunTable& table) {
   }
   std::string text = fmt::format(
       "\n## Crowds: all cases and the avoidable ones\n\n"
-      "`still` (never moves) was hit in {} of the {} cases it ran: there the moving obstacles "
+      "`still` (never moves; by planner type) was hit in {} of the {} cases it ran: there the moving obstacles "
       "walk into a robot that waits where it starts (unavoidable at rest). Collisions are "
       "counted by part (head / body / tail: the rake that was hit), with the head not driving "
       "(at rest), with static obstacles and with the own body. Discomfort = share of the run "

@@ -115,7 +115,7 @@ std::string CrowdSection(const RunTable& table) {
   }
   std::string text = fmt::format(
       "\n## Crowds: all cases and the avoidable ones\n\n"
-      "`still` (never moves; by planner type) was hit in {} of the {} cases it ran: there the moving obstacles "
+      "`still` (never moves) was hit in {} of the {} cases it ran: there the moving obstacles "
       "walk into a robot that waits where it starts (unavoidable at rest). Collisions are "
       "counted by part (head / body / tail: the rake that was hit), with the head not driving "
       "(at rest), with static obstacles and with the own body. Discomfort = share of the run "

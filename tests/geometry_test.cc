@@ -570,5 +570,34 @@ TEST(SweptTest, NoMotionIsStaticOverlap) {
   EXPECT_FALSE(SweptConvexOverlaps(box, box, Shape{Box(1.1, 0, 2, 1)}));
 }
 
+// Rakes 4 and 5 of a straight chain at heading 2.4449 rad, 15 mm apart along their common
+// axis (tangentbug on room-64-64-8-619 in full.yaml, t = 35.4 s): their long sides are
+// collinear, and the orientation test's rounding once called two of them crossing, a false
+// self-collision. So did csb on room-32-32-4-218.
+TEST(OverlapTest, CollinearEdgesApartDoNotCross) {
+  const double heading = 2.444943660144909;
+  const Polygon rake4 =
+      MakeRectangle(Pose2{{3.0182905367882435, 0.06604814986588714}, heading}, 0.05, 0.06);
+  const Polygon rake5 =
+      MakeRectangle(Pose2{{3.0681453201199083, 0.02434082941787987}, heading}, 0.05, 0.06);
+  EXPECT_FALSE(PolygonsOverlap(rake4, rake5));
+  EXPECT_NEAR(DistancePolygonPolygon(rake4, rake5), 0.015, 1e-12);
+  // Collinear edges that do overlap, and edges that touch end to end, still meet.
+  const Vec2 end_to_end = Vec2{3.0182905367882435, 0.06604814986588714} +
+                          Vec2{0.05 * std::cos(heading), 0.05 * std::sin(heading)};
+  const Polygon touching = MakeRectangle(Pose2{end_to_end, heading}, 0.05, 0.06);
+  EXPECT_TRUE(PolygonsOverlap(rake4, touching));
+  // Many straight chains at random headings: no neighbour pair 15 mm apart ever overlaps.
+  Rng rng(3);
+  for (int k = 0; k < 20000; ++k) {
+    const double h = rng.Uniform(-kPi, kPi);
+    const Vec2 c{rng.Uniform(-5.0, 5.0), rng.Uniform(-5.0, 5.0)};
+    const Vec2 step{0.065 * std::cos(h), 0.065 * std::sin(h)};
+    ASSERT_FALSE(PolygonsOverlap(MakeRectangle(Pose2{c, h}, 0.05, 0.06),
+                                 MakeRectangle(Pose2{c + step, h}, 0.05, 0.06)))
+        << "heading " << h;
+  }
+}
+
 }  // namespace
 }  // namespace centibug

@@ -21,18 +21,7 @@ namespace {
 using internal::Median;
 using internal::ParseNumber;
 using internal::Percent;
-
-// Nearest-rank percentile (p in (0, 100]).
-double Percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
-  return v[std::max<std::size_t>(rank, 1) - 1];
-}
-
-std::string Stat(const std::vector<double>& v, bool median, int digits) {
-  if (v.empty()) return "-";
-  return fmt::format("{:.{}f}", median ? Median(v) : Percentile(v, 90.0), digits);
-}
+using internal::Stat;
 
 struct Group {
   int runs = 0;

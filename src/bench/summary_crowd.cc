@@ -15,15 +15,11 @@
 namespace centibug::bench::internal {
 namespace {
 
-std::string MedianText(const std::vector<double>& v, int digits) {
-  return v.empty() ? "-" : fmt::format("{:.{}f}", Median(v), digits);
-}
-
 struct CrowdGroup {
   int runs = 0;
   int reached = 0;
   int collided = 0;  // runs with a collision
-  int head = 0, body = 0, tail = 0, at_rest = 0, moving = 0, self = 0, stat = 0;
+  int head = 0, body = 0, tail = 0, at_rest = 0, self = 0, stat = 0;
   std::vector<double> time;           // sim time of successful runs [s]
   std::vector<double> discomfort;     // share of time within 0.2 m of a moving obstacle
   std::vector<double> min_moving;     // closest approach to a moving obstacle [m]
@@ -39,9 +35,9 @@ constexpr const char* kHeader =
 std::string Line(const std::string& planner, const CrowdGroup& g) {
   return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                      planner, g.runs, Percent(g.reached, g.runs), Percent(g.collided, g.runs),
-                     g.head, g.body, g.tail, g.at_rest, g.stat, g.self, MedianText(g.time, 1),
-                     MedianText(g.discomfort, 3), MedianText(g.min_moving, 3),
-                     MedianText(g.still_approach, 1));
+                     g.head, g.body, g.tail, g.at_rest, g.stat, g.self, Stat(g.time, true, 1),
+                     Stat(g.discomfort, true, 3), Stat(g.min_moving, true, 3),
+                     Stat(g.still_approach, true, 1));
 }
 
 }  // namespace
@@ -98,7 +94,6 @@ std::string CrowdSection(const RunTable& table) {
       g->body += count(row, "collisions_body");
       g->tail += count(row, "collisions_tail");
       g->at_rest += count(row, "collisions_at_rest");
-      g->moving += count(row, "collisions_moving");
       g->self += count(row, "collisions_self");
       g->stat += hits - count(row, "collisions_moving") - count(row, "collisions_self");
       if (reached) {

@@ -33,6 +33,19 @@ inline double Median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+/// Nearest-rank percentile of a non-empty list (p in (0, 100]).
+inline double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
+  return v[std::max<std::size_t>(rank, 1) - 1];
+}
+
+/// The median (or the 90th percentile) with `digits` decimals, "-" for an empty list.
+inline std::string Stat(const std::vector<double>& v, bool median, int digits) {
+  if (v.empty()) return "-";
+  return fmt::format("{:.{}f}", median ? Median(v) : Percentile(v, 90.0), digits);
+}
+
 /// part / whole as a percentage with one decimal, "-" for an empty whole.
 inline std::string Percent(int part, int whole) {
   return whole == 0 ? "-" : fmt::format("{:.1f}", 100.0 * part / whole);

@@ -108,6 +108,7 @@ centibug_module(centibug_planners SOURCES
   planners/boundary_registry.cc planners/bug1.cc planners/bug2.cc planners/bug_base.cc
   planners/bug_memory.cc planners/com.cc planners/wallfollow.cc
   planners/onebug.cc planners/leavebug.cc planners/common/leave_rule_bug.cc
+  planners/turn_limits.cc
   planners/calibration.cc planners/cpb.cc planners/csb.cc planners/distbug.cc planners/kbug.cc
   planners/mcsb.cc planners/ocpb.cc planners/pointbug.cc
   planners/range_registry.cc planners/registry.cc planners/tangentbug.cc planners/visbug21.cc

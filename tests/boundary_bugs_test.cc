@@ -149,8 +149,7 @@ TEST(BoundaryFollowerStart, DeadEndWithNoPathBehindTurnsTowardTheWayOut) {
   for (double y = -0.07; y <= 0.07; y += 0.005) add({0.08, y});
   Observation observation;
   observation.rakes = {Pose2{{0.0, 0.0}, 0.0}};
-  observation.allowed_turn_ccw = kPi;
-  observation.allowed_turn_cw = kPi;
+  observation.allowed_turn = TurnLimits(kPi, kPi);
   observation.reversible_distance = 0.0;
   planners::FollowParams params;  // clearance 0.063 m: only legs toward -x fit
   planners::BoundaryFollower follower;

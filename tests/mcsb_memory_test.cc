@@ -46,8 +46,7 @@ McsbPlanner::MemoryStats HeldInPlace(int steps, int* ran, Decision* last = nullp
     observation.time = step * problem.dt;
     observation.rakes = chain.RakePoses();
     observation.scan = Sense(world, observation.time, chain.SensorPose(), problem.sensor, nullptr);
-    observation.allowed_turn_ccw = chain.AllowedTurn(+1);
-    observation.allowed_turn_cw = chain.AllowedTurn(-1);
+    observation.allowed_turn = TurnLimits(chain.AllowedTurn(+1), chain.AllowedTurn(-1));
     observation.reversible_distance = chain.ReversibleDistance();
     Decision decision = planner.Step(observation);
     const bool running = decision.status == PlannerStatus::kRunning;

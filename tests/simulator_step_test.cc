@@ -95,8 +95,8 @@ TEST(SimulatorStep, ACurlingChainCollidesWithItself) {
     const Observation& seen = simulator.observation();
     Decision decision;
     // Turn as far as the joints allow, then a short drive: a tight spiral.
-    decision.command = seen.allowed_turn_ccw > 1e-3 && steps % 4 != 3
-                           ? MotionCommand{CommandType::kTurn, seen.allowed_turn_ccw}
+    decision.command = seen.allowed_turn.ccw() > 1e-3 && steps % 4 != 3
+                           ? MotionCommand{CommandType::kTurn, seen.allowed_turn.ccw()}
                            : MotionCommand{CommandType::kForward, 0.01};
     simulator.Step(decision);
     ++steps;

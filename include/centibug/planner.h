@@ -27,13 +27,36 @@ struct Problem {
   double dt = 0.05;  ///< [s] control period: Step is called once per dt
 };
 
+/// The largest head turns in place that the joint limits permit now [rad], counter-clockwise
+/// and clockwise (both >= 0). In a simulation each is worked out when first asked (a search
+/// over the chain's next drive, which most steps never need) and copies share the answer.
+/// Ask during the step the observation was given for: once the chain has moved on, a value
+/// never asked is gone (std::logic_error). Not for use from several threads at once.
+class TurnLimits {
+ public:
+  TurnLimits() = default;             ///< no turn either way
+  TurnLimits(double ccw, double cw);  ///< known values (tests, replays, own chain models)
+  /// Worked out by compute(+1) (CCW) and compute(-1) (CW) on first ask.
+  explicit TurnLimits(std::function<double(int sign)> compute);
+  double ccw() const { return Get(+1); }
+  double cw() const { return Get(-1); }
+  /// The limit on the side of `turn`: ccw() for turn >= 0, else cw().
+  double Toward(double turn) const { return Get(turn >= 0.0 ? +1 : -1); }
+  /// The chain has moved on: values not asked yet can no longer be worked out.
+  void Expire();
+
+ private:
+  double Get(int sign) const;
+  struct State;
+  std::shared_ptr<State> state_;
+};
+
 struct Observation {
   double time = 0.0;               ///< [s]
   std::vector<Pose2> rakes;        ///< centre pose of every rake, head first (odometry)
   double sensor_pan = 0.0;         ///< [rad] relative to the head heading
   Scan scan;                       ///< taken at `time` from the head's sensor
-  double allowed_turn_ccw = 0;     ///< [rad] largest CCW head turn the joint limit permits now
-  double allowed_turn_cw = 0;      ///< [rad] largest CW head turn (positive number)
+  TurnLimits allowed_turn;          ///< [rad] largest head turns the joint limit permits now
   double reversible_distance = 0;  ///< [m] how far the chain can back along its own path
   /// The last step's reverse was cut short: backing further would jack-knife the passive
   /// trailers past the joint limit (robot.kinematics trailer only).

@@ -212,9 +212,10 @@ class Chain {
 
  private:
   void PlaceFollowers();
-  double ComputeAllowedTurn(int sign) const;
+  /// The room for a turn in direction `sign` from `heading_now` at the current place.
+  double ComputeAllowedTurn(int sign, double heading_now) const;
   /// AllowedTurn's answer for one direction at the current place: the turn that fitted from
-  /// `from_heading`. Valid until the chain drives or backs.
+  /// `from_heading` (room_heading_). Valid until the chain drives or backs.
   struct TurnRoom {
     bool valid = false;
     double from_heading = 0.0;
@@ -240,6 +241,9 @@ class Chain {
   double s_ = 0.0;
   std::vector<double> rake_arcs_;  ///< arc length of each rake's centre, head first
   double head_heading_ = 0.0;
+  /// The head's heading when the chain last stopped driving or backing: the turn rooms are
+  /// worked out from it (AllowedTurn), however the head has turned in place since.
+  double room_heading_ = 0.0;
   double pan_ = 0.0;
   /// Trailer: every rake's centre pose (the head's entry kept equal to path_ / head_heading_).
   std::vector<Pose2> trailer_poses_;

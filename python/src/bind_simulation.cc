@@ -166,8 +166,13 @@ void BindTypes(py::module_& m) {
                                const Pose2& p = o.scan.sensor_pose;
                                return py::make_tuple(p.position.x, p.position.y, p.heading);
                              })
-      .def_readonly("allowed_turn_ccw", &Observation::allowed_turn_ccw)
-      .def_readonly("allowed_turn_cw", &Observation::allowed_turn_cw)
+      .def_property_readonly(
+          "allowed_turn_ccw", [](const Observation& o) { return o.allowed_turn.ccw(); },
+          "[rad] largest CCW head turn the joint limit permits now (worked out when asked; "
+          "ask during the step)")
+      .def_property_readonly(
+          "allowed_turn_cw", [](const Observation& o) { return o.allowed_turn.cw(); },
+          "[rad] largest CW head turn, a positive number")
       .def_readonly("reversible_distance", &Observation::reversible_distance)
       .def_readonly("reverse_jackknifed", &Observation::reverse_jackknifed,
                     "The last step's reverse was cut short: the passive trailers would "

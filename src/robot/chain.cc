@@ -22,7 +22,7 @@ constexpr double kAlongPath = 1e-9;
 }  // namespace
 
 Chain::Chain(const ChainDef& def, const Pose2& head_start)
-    : def_(def), head_heading_(WrapAngle(head_start.heading)) {
+    : def_(def), head_heading_(WrapAngle(head_start.heading)), room_heading_(head_heading_) {
   if (def.rakes < 1) throw std::invalid_argument("Chain: rakes must be >= 1");
   if (def.rakes > 1 && !(def.hitch_spacing > 0.0)) {
     throw std::invalid_argument("Chain: hitch_spacing must be > 0");
@@ -147,10 +147,12 @@ double Chain::AllowedTurn(int sign) const {
   if (IsTrailer()) return TrailerAllowedTurn(sign);
   // Turning in place moves only the head: the headings that fit form one interval for as long
   // as the chain does not drive, so it is worked out once per place and direction.
+  // Worked out from the heading the chain stopped driving at, whenever first asked: the
+  // answer is then the same whether it was asked before or after turns in place.
   TurnRoom& room = sign >= 0 ? ccw_room_ : cw_room_;
   if (!room.valid) {
-    room.from_heading = head_heading_;
-    room.turn = ComputeAllowedTurn(sign);
+    room.from_heading = room_heading_;
+    room.turn = ComputeAllowedTurn(sign, room_heading_);
     room.valid = true;
   }
   const double direction = sign >= 0 ? 1.0 : -1.0;
@@ -162,19 +164,20 @@ double Chain::AllowedTurn(int sign) const {
   return std::max(0.0, room.turn - turned);
 }
 
-double Chain::ComputeAllowedTurn(int sign) const {
+double Chain::ComputeAllowedTurn(int sign, double heading_now) const {
   const double omega = def_.max_joint_angle;
   const double direction = sign >= 0 ? 1.0 : -1.0;
   // During the turn in place only the head's joint moves, by exactly the turn.
-  const double head_room = std::max(0.0, omega - direction * JointAngle(1));
+  const double head_joint = WrapAngle(heading_now - RakePose(1).heading);
+  const double head_room = std::max(0.0, omega - direction * head_joint);
   if (FrontOnOneSegment()) return head_room;
   // A turn may not stop at a heading from which a follower would leap, so it may not enter
   // one: the room ends where the first such heading begins.
-  const double room = robot_detail::LeapFreeTurn(path_, s_, head_heading_, def_.hitch_spacing,
+  const double room = robot_detail::LeapFreeTurn(path_, s_, heading_now, def_.hitch_spacing,
                                                  sign, head_room);
   const double limit = omega + kJointSlack;
   const auto fits = [&](double turn) {
-    const double heading = head_heading_ + direction * turn;
+    const double heading = heading_now + direction * turn;
     if (robot_detail::ChordJumpsDrivingOn(path_, s_, heading, def_.hitch_spacing)) {
       return false;
     }
@@ -220,6 +223,7 @@ double Chain::Forward(double distance) {
     trailer_poses_.front().position = path_.PointAt(s_);
   }
   ccw_room_.valid = cw_room_.valid = false;
+  room_heading_ = head_heading_;
   return distance;
 }
 
@@ -268,6 +272,7 @@ ReverseMotion Chain::Reverse(double distance, double max_turn) {
   if (IsTrailer()) trailer_poses_.front().position = path_.PointAt(s_);
   PlaceFollowers();
   ccw_room_.valid = cw_room_.valid = false;
+  room_heading_ = head_heading_;
   return motion;
 }
 

@@ -239,6 +239,8 @@ void Simulator::CheckEndOrSense() {
                                   : "time limit " + Describe(config_.max_time) + " s reached");
     return;
   }
+  // A copy the planner kept can no longer work out the last place's turn limits.
+  observation_.allowed_turn.Expire();
   observation_ = Observation{};
   observation_.time = s.t;
   observation_.rakes = s.chain.RakePoses();
@@ -257,8 +259,10 @@ void Simulator::CheckEndOrSense() {
     for (Pose2& rake : observation_.rakes) rake = s.odometry->Observe(rake);
     observation_.scan.sensor_pose = s.odometry->Observe(s.sensor_pose);
   }
-  observation_.allowed_turn_ccw = s.chain.AllowedTurn(+1);
-  observation_.allowed_turn_cw = s.chain.AllowedTurn(-1);
+  // Worked out only if the planner asks (most steps drive on); the chain answers from the
+  // place it stopped at, so asking later in the step gives the same bits.
+  const Chain* chain = &s.chain;
+  observation_.allowed_turn = TurnLimits([chain](int sign) { return chain->AllowedTurn(sign); });
   observation_.reversible_distance = s.chain.ReversibleDistance();
   observation_.reverse_jackknifed = s.jackknifed;
 }

@@ -6,7 +6,7 @@
 namespace centibug::planners {
 
 double AllowedTurn(const Observation& observation, double turn) {
-  return turn >= 0.0 ? observation.allowed_turn_ccw : observation.allowed_turn_cw;
+  return observation.allowed_turn.Toward(turn);
 }
 
 double ClampTurn(const Observation& observation, double turn) {

@@ -11,29 +11,11 @@
 namespace centibug {
 
 using internal::EdgeAt;
+using internal::ProperlyCross;
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Strictly opposite signs: the segments cross at interior points of both. Not for segments
-// parallel to within rounding: on two collinear edges (a straight chain's rakes side by side
-// along a diagonal) the four orientations are rounding noise of either sign, and two
-// disjoint edges 15 mm apart came out "crossing" (a false self-collision in full.yaml);
-// such segments are left to the endpoint distance, which is exact for them.
-bool ProperlyCross(const Segment& s, const Segment& t) {
-  const double d1 = Cross(t.b - t.a, s.a - t.a);
-  const double d2 = Cross(t.b - t.a, s.b - t.a);
-  const double d3 = Cross(s.b - s.a, t.a - s.a);
-  const double d4 = Cross(s.b - s.a, t.b - s.a);
-  if (!(((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
-        ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)))) {
-    return false;
-  }
-  constexpr double kParallelSine = 1e-12;  // |sin| of the angle between the segments
-  return std::abs(Cross(s.b - s.a, t.b - t.a)) >
-         kParallelSine * Norm(s.b - s.a) * Norm(t.b - t.a);
-}
 
 // Distance between segments that do not properly cross: attained at an endpoint.
 double EndpointDistance(const Segment& s, const Segment& t) {
@@ -50,6 +32,25 @@ double DistanceToBoundary(Vec2 p, const Polygon& polygon) {
 }
 
 }  // namespace
+
+// Strictly opposite signs: the segments cross at interior points of both. Not for segments
+// parallel to within rounding: on two collinear edges (a straight chain's rakes side by side
+// along a diagonal) the four orientations are rounding noise of either sign, and two
+// disjoint edges 15 mm apart came out "crossing" (a false self-collision in full.yaml);
+// such segments are left to the endpoint distance, which is exact for them.
+bool internal::ProperlyCross(const Segment& s, const Segment& t) {
+  const double d1 = Cross(t.b - t.a, s.a - t.a);
+  const double d2 = Cross(t.b - t.a, s.b - t.a);
+  const double d3 = Cross(s.b - s.a, t.a - s.a);
+  const double d4 = Cross(s.b - s.a, t.b - s.a);
+  if (!(((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+        ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)))) {
+    return false;
+  }
+  constexpr double kParallelSine = 1e-12;  // |sin| of the angle between the segments
+  return std::abs(Cross(s.b - s.a, t.b - t.a)) >
+         kParallelSine * Norm(s.b - s.a) * Norm(t.b - t.a);
+}
 
 Vec2 ClosestPointOnSegment(Vec2 p, const Segment& segment) {
   const Vec2 d = segment.b - segment.a;

@@ -54,15 +54,32 @@ bool ShapeOverlapsPolygon(const Shape& shape, const Polygon& polygon) {
   return PolygonsOverlap(std::get<Polygon>(shape), polygon);
 }
 
+// PolygonsOverlap(a, b) ? 0 : the least DistanceSegmentSegment over all pairs of edges, the
+// same bits with each distance worked out once (the clearance search's inner loop, once per
+// grid cell): two edges that do not properly cross are EndpointDistance apart, the least of
+// four vertex-to-edge distances, and every vertex-to-edge distance belongs to two pairs; the
+// overlap test's SegmentsIntersect is ProperlyCross or such a distance within kGeomEps.
 double DistancePolygonPolygon(const Polygon& a, const Polygon& b) {
   if (a.vertices.empty() || b.vertices.empty()) return kInf;
-  if (PolygonsOverlap(a, b)) return 0.0;
-  double best = kInf;
   for (std::size_t i = 0; i < a.vertices.size(); ++i) {
     const Segment ea = EdgeAt(a, i);
     for (std::size_t j = 0; j < b.vertices.size(); ++j) {
-      best = std::min(best, DistanceSegmentSegment(ea, EdgeAt(b, j)));
+      if (internal::ProperlyCross(ea, EdgeAt(b, j))) return 0.0;
     }
+  }
+  double best = kInf;
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+    const Segment ea = EdgeAt(a, i);
+    for (const Vec2 v : b.vertices) best = std::min(best, DistancePointSegment(v, ea));
+  }
+  for (std::size_t j = 0; j < b.vertices.size(); ++j) {
+    const Segment eb = EdgeAt(b, j);
+    for (const Vec2 v : a.vertices) best = std::min(best, DistancePointSegment(v, eb));
+  }
+  // As PolygonsOverlap: boxes apart, no overlap; else edges that meet, or one inside the other.
+  if (Overlaps(Expanded(BoundsOf(a), kGeomEps), BoundsOf(b)) &&
+      (best <= kGeomEps || PointInPolygon(a.vertices[0], b) || PointInPolygon(b.vertices[0], a))) {
+    return 0.0;
   }
   return best;
 }

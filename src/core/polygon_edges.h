@@ -13,4 +13,8 @@ inline Segment EdgeAt(const Polygon& polygon, std::size_t i) {
   return {polygon.vertices[i], polygon.vertices[(i + 1) % n]};
 }
 
+/// The segments cross at interior points of both, and are not parallel to within rounding
+/// (distance.cc; SegmentsIntersect and DistanceSegmentSegment are built on it).
+bool ProperlyCross(const Segment& s, const Segment& t);
+
 }  // namespace centibug::internal

@@ -30,6 +30,9 @@ double AngleOf(Vec2 a) {
 }
 
 double WrapAngle(double angle_rad) {
+  // Already in (-pi, pi]: remainder() would return it unchanged (|angle / 2 pi| <= 1/2 rounds
+  // to 0, ties to even), so skip its cost, a sixth of a grid run's time.
+  if (angle_rad > -kPi && angle_rad <= kPi) return angle_rad;
   if (!std::isfinite(angle_rad)) return angle_rad;
   // remainder() is exact and lands in [-pi, pi]; fold the -pi end onto +pi.
   double wrapped = std::remainder(angle_rad, 2.0 * kPi);

@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <functional>
 #include <vector>
 
 #include "robot/rigid_hitch.h"
@@ -34,8 +33,8 @@ constexpr int kGoldenIterations = 28;
 // piece is sampled, then searched by golden section around its best sample (always: next to
 // a right-angle corner a joint rises like a square root, so no bound on its curvature tells
 // which pieces could be skipped). Stops early once a value above stop_above is seen.
-double PiecewiseMax(const std::function<double(double)>& f, const std::vector<double>& cuts,
-                    double stop_above) {
+template <typename Joint>
+double PiecewiseMax(const Joint& f, const std::vector<double>& cuts, double stop_above) {
   constexpr double kInverseGolden = 0.6180339887498949;
   double worst = 0.0;
   for (std::size_t piece = 0; piece + 1 < cuts.size(); ++piece) {
@@ -118,17 +117,17 @@ double MaxJointDrivingOn(const Path& path, double s, double back_arc, double hea
   }
   const auto head_joint = [&](double d) {
     const Vec2 p = local.PointAt(head_arc + d);
-    const Vec2 q = local.PointAt(ChordBack(local, head_arc + d, h));
+    const Vec2 q = local.PointAt(ChordBack(local, head_arc + d, p, h));
     return std::abs(WrapAngle(heading - AngleOf(p - q)));
   };
   double worst = PiecewiseMax(head_joint, Cuts(q_cuts, h), stop_above);
   if (rakes < 3 || worst > stop_above) return worst;
   const auto follower_joint = [&](double p_arc) {
     const double p_at = head_arc + p_arc;
-    const double q_at = ChordBack(local, p_at, h);
     const Vec2 p = local.PointAt(p_at);
+    const double q_at = ChordBack(local, p_at, p, h);
     const Vec2 q = local.PointAt(q_at);
-    const Vec2 r = local.PointAt(ChordBack(local, q_at, h));
+    const Vec2 r = local.PointAt(ChordBack(local, q_at, q, h));
     return std::abs(WrapAngle(AngleOf(p - q) - AngleOf(q - r)));
   };
   q_cuts.insert(q_cuts.end(), r_cuts.begin(), r_cuts.end());

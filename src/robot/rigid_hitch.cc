@@ -45,10 +45,14 @@ std::vector<Vec2> WalkBack(const Path& path, double s, double chord) {
 }  // namespace
 
 double ChordBack(const Path& path, double arc, double chord) {
+  if (path.points().size() < 2 || arc <= 0.0) return 0.0;
+  return ChordBack(path, arc, path.PointAt(arc), chord);
+}
+
+double ChordBack(const Path& path, double arc, Vec2 centre, double chord) {
   const std::vector<Vec2>& points = path.points();
   const std::vector<double>& arcs = path.arcs();
   if (points.size() < 2 || arc <= 0.0) return 0.0;
-  const Vec2 centre = path.PointAt(arc);
   const double chord2 = chord * chord;
   // Segment k runs from points[k] to points[k + 1]; start with the one holding `arc` and
   // walk back. Along a segment, walking from its end inside the circle, the squared distance

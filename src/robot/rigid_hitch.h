@@ -10,6 +10,8 @@ namespace centibug::robot_detail {
 /// follower's centre sits when its predecessor's centre is at `arc`. 0 (the path's start)
 /// if the path behind is too short (a validated chain never asks for that).
 double ChordBack(const Path& path, double arc, double chord);
+/// ChordBack with the point at `arc` already known (`centre` = path.PointAt(arc)).
+double ChordBack(const Path& path, double arc, Vec2 centre, double chord);
 
 /// The same walking forward: arc [m] of the first point ahead of `arc` at a straight distance
 /// of `chord`, or the path's length if there is none.

@@ -374,10 +374,13 @@ bool Simulator::Step(Decision decision) {
         ++frame.collisions;
       }
     }
-    frame.min_clearance =
-        std::min(frame.min_clearance, world_->Clearance(after[k], t_next, kClearanceCap));
-    frame.min_clearance_moving = std::min(
-        frame.min_clearance_moving, world_->MovingClearance(after[k], t_next, kClearanceCap));
+    // Each search is bounded by the step's closest so far: a clearance is min(true, bound)
+    // and only the minimum is kept, so the bits are those of searches bounded by the cap.
+    // (min_clearance <= min_clearance_moving, which every rake's moving clearance bounds.)
+    const double moving = world_->MovingClearance(after[k], t_next, frame.min_clearance_moving);
+    frame.min_clearance_moving = std::min(frame.min_clearance_moving, moving);
+    frame.min_clearance = std::min(
+        {frame.min_clearance, moving, world_->StaticClearance(after[k], frame.min_clearance)});
   }
   s.contacts = std::move(now);
   // Rakes move at most v dt or turn omega dt in a step, far less than a body's size, so two

@@ -14,6 +14,8 @@ double ClampTurn(const Observation& observation, double turn) {
 }
 
 bool TurnFits(const Observation& observation, double turn, double tolerance) {
+  // A turn within the tolerance fits whatever the limit (>= 0): no need to work it out.
+  if (std::abs(turn) <= tolerance) return true;
   return std::abs(turn) <= AllowedTurn(observation, turn) + tolerance;
 }
 

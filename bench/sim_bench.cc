@@ -72,8 +72,7 @@ class Patrol {
     observation.rakes = chain_.RakePoses();
     observation.sensor_pan = chain_.pan();
     observation.scan = Sense(world_, t_, chain_.SensorPose(), problem_.sensor, nullptr);
-    observation.allowed_turn_ccw = chain_.AllowedTurn(+1);
-    observation.allowed_turn_cw = chain_.AllowedTurn(-1);
+    observation.allowed_turn = TurnLimits(chain_.AllowedTurn(+1), chain_.AllowedTurn(-1));
     observation.reversible_distance = chain_.ReversibleDistance();
     returns_ = 0;
     for (std::size_t i = 0; i < observation.scan.size(); ++i) {

@@ -72,7 +72,7 @@ struct Trace {
   Outcome outcome = Outcome::kTimeout;
   std::string reason;
   std::vector<CollisionEvent> collisions;
-  double planner_wall_seconds = 0.0;  ///< measured wall time inside Planner::Step (not hashed)
+  double planner_wall_seconds = 0.0;  ///< measured wall time inside Planner::Step, less the chain's turn-limit searches it asked for (not hashed)
 };
 
 /// Step by step (Reset, then Step until Done) or in one go (Run, the same trace bit for

@@ -167,6 +167,9 @@ struct Simulator::State {
   ContactSet contacts;  // (rake, obstacle) pairs in contact after the last step
   ContactSet self_contacts;  // (rake, rake) pairs overlapping after the last step
   bool jackknifed = false;  // the last step's reverse was cut short (trailers)
+  // Wall time of the chain's turn-limit searches the planner asked for: the robot's model,
+  // not the planner's work, so it is taken out of planner_wall_seconds.
+  double turn_limit_seconds = 0.0;
   double t = 0.0;
   std::int64_t step = 0;
 };
@@ -261,14 +264,21 @@ void Simulator::CheckEndOrSense() {
   }
   // Worked out only if the planner asks (most steps drive on); the chain answers from the
   // place it stopped at, so asking later in the step gives the same bits.
-  const Chain* chain = &s.chain;
-  observation_.allowed_turn = TurnLimits([chain](int sign) { return chain->AllowedTurn(sign); });
+  State* state = &s;
+  observation_.allowed_turn = TurnLimits([state](int sign) {
+    const auto start = std::chrono::steady_clock::now();
+    const double room = state->chain.AllowedTurn(sign);
+    state->turn_limit_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return room;
+  });
   observation_.reversible_distance = s.chain.ReversibleDistance();
   observation_.reverse_jackknifed = s.jackknifed;
 }
 
 bool Simulator::Step() {
   if (done_) return false;
+  const double limits_before = state_->turn_limit_seconds;
   const auto wall_start = std::chrono::steady_clock::now();
   Decision decision;
   try {
@@ -281,7 +291,8 @@ bool Simulator::Step() {
     decision.reason = std::string("the planner threw: ") + e.what();
   }
   trace_.planner_wall_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() -
+      (state_->turn_limit_seconds - limits_before);
   return Step(std::move(decision));
 }
 

@@ -87,5 +87,59 @@ TEST(TurnLimits, ChainRoomHasTheSameBitsWhenFirstAskedAfterTurnsInPlace) {
   EXPECT_GT(turns_cut, 20);
 }
 
+// A chain asked only through AllowedTurnPasses (a search carried part way) answers every
+// test as the whole limit would, and turns by the same bits as one whose searches all ran to
+// the end.
+TEST(TurnLimits, PassesAnswersAsTheWholeLimitWould) {
+  ChainDef def;
+  def.rakes = 6;
+  def.max_joint_angle = 0.6;
+  Chain whole(def, {{0.0, 0.0}, 0.0});
+  Chain partial(def, {{0.0, 0.0}, 0.0});
+  Rng rng(23);
+  int passed = 0;
+  int failed = 0;
+  for (int move = 0; move < 400; ++move) {
+    if (rng.Uniform() < 0.4) {
+      const double distance = rng.Uniform(0.005, 0.05);
+      whole.Forward(distance);
+      partial.Forward(distance);
+      continue;
+    }
+    for (int ask = 0; ask < 3; ++ask) {
+      const int sign = rng.Uniform() < 0.5 ? 1 : -1;
+      const double value = rng.Uniform(0.0, 0.7);
+      const bool expected = whole.AllowedTurn(sign) >= value;
+      ASSERT_EQ(partial.AllowedTurnPasses(sign, [value](double room) { return room >= value; }),
+                expected)
+          << "move " << move;
+      (expected ? passed : failed) += 1;
+    }
+    const double want = rng.Uniform(-0.5, 0.5);
+    (void)whole.AllowedTurn(want > 0.0 ? 1 : -1);  // its search run to the end
+    ASSERT_EQ(Bits(whole.Turn(want)), Bits(partial.Turn(want))) << "move " << move;
+  }
+  EXPECT_GT(passed, 100);
+  EXPECT_GT(failed, 100);
+  EXPECT_EQ(Bits(whole.AllowedTurn(+1)), Bits(partial.AllowedTurn(+1)));
+  EXPECT_EQ(Bits(whole.AllowedTurn(-1)), Bits(partial.AllowedTurn(-1)));
+}
+
+TEST(TurnLimits, PassesUsesTheKnownValueOrTheSourcesTest) {
+  const TurnLimits known(0.5, 0.25);
+  EXPECT_TRUE(known.Passes(0.1, [](double limit) { return limit >= 0.5; }));
+  EXPECT_FALSE(known.Passes(-0.1, [](double limit) { return limit >= 0.5; }));
+  int computed = 0;
+  int tested = 0;
+  const TurnLimits lazy([&](int) { return ++computed, 1.0; },
+                        [&](int, const TurnLimits::Test& test) { return ++tested, test(1.0); });
+  EXPECT_TRUE(lazy.Passes(0.2, [](double limit) { return limit > 0.9; }));
+  EXPECT_EQ(computed, 0);
+  EXPECT_EQ(tested, 1);
+  EXPECT_EQ(lazy.ccw(), 1.0);  // once known, the value answers
+  EXPECT_TRUE(lazy.Passes(0.2, [](double limit) { return limit > 0.9; }));
+  EXPECT_EQ(tested, 1);
+}
+
 }  // namespace
 }  // namespace centibug

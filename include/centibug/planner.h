@@ -36,12 +36,19 @@ class TurnLimits {
  public:
   TurnLimits() = default;             ///< no turn either way
   TurnLimits(double ccw, double cw);  ///< known values (tests, replays, own chain models)
-  /// Worked out by compute(+1) (CCW) and compute(-1) (CW) on first ask.
-  explicit TurnLimits(std::function<double(int sign)> compute);
+  /// A test of a limit: passes every value above one it passes (monotone).
+  using Test = std::function<bool(double limit)>;
+  /// Worked out by compute(+1) (CCW) and compute(-1) (CW) on first ask; `passes(sign, test)`,
+  /// if given, answers test(compute(sign)) with less work (Chain::AllowedTurnPasses).
+  explicit TurnLimits(std::function<double(int sign)> compute,
+                      std::function<bool(int sign, const Test& test)> passes = nullptr);
   double ccw() const { return Get(+1); }
   double cw() const { return Get(-1); }
   /// The limit on the side of `turn`: ccw() for turn >= 0, else cw().
   double Toward(double turn) const { return Get(turn >= 0.0 ? +1 : -1); }
+  /// test(the limit on the side of `turn`), for a monotone test: where the limit is not known
+  /// yet, the search behind it goes only as far as the answer needs.
+  bool Passes(double turn, const Test& test) const;
   /// The chain has moved on: values not asked yet can no longer be worked out.
   void Expire();
 

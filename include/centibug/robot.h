@@ -2,6 +2,7 @@
 // passive trailer hitches (docs/robot.md, "Trailer kinematics").
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "centibug/geometry.h"
@@ -187,6 +188,10 @@ class Chain {
   /// chain before the head's joint does). Unlimited (pi) for a single rake or a
   /// max_joint_angle of pi or more.
   double AllowedTurn(int sign) const;
+  /// test(AllowedTurn(sign)), for a test that passes every value above one it passes: the
+  /// search is carried only as far as the answer needs (the same answer: most turns asked
+  /// about fit well inside the room, which a few steps of the bisection show).
+  bool AllowedTurnPasses(int sign, const std::function<bool(double)>& test) const;
   /// How far the head can back along its own path [m] before the tail's start: under
   /// follow_the_leader the whole chain retraces it; a trailer train may jack-knife sooner
   /// (Reverse says so).
@@ -212,15 +217,26 @@ class Chain {
 
  private:
   void PlaceFollowers();
-  /// The room for a turn in direction `sign` from `heading_now` at the current place.
-  double ComputeAllowedTurn(int sign, double heading_now) const;
-  /// AllowedTurn's answer for one direction at the current place: the turn that fitted from
-  /// `from_heading` (room_heading_). Valid until the chain drives or backs.
+  /// The search for the largest turn that fits, one direction at the current place, from
+  /// `from_heading` (room_heading_) by bisection: its answer lies in [fitting, failing] and
+  /// is `fitting` once done. Valid until the chain drives or backs.
   struct TurnRoom {
     bool valid = false;
+    bool done = false;
     double from_heading = 0.0;
-    double turn = 0.0;
+    double direction = 1.0;  ///< +1 CCW, -1 CW
+    double fitting = 0.0;
+    double failing = 0.0;
   };
+  /// The room's search for `sign`, started (its first tests made) if it was not.
+  TurnRoom& StartedRoom(int sign) const;
+  /// One bisection step of a search that is not done.
+  void RefineRoom(TurnRoom& room) const;
+  bool TurnFitsDrivingOn(const TurnRoom& room, double turn) const;
+  /// The turn made since the search passed -pi: count it as the full-range turn it is.
+  bool TurnWraps(const TurnRoom& room, double turn) const;
+  /// What is left of a room of `turn` after the turns in place made since the search.
+  double RoomLeft(const TurnRoom& room, double turn) const;
   mutable TurnRoom ccw_room_;
   mutable TurnRoom cw_room_;
   /// Arc of rake min(2, N - 1): the back of the front three rakes.

@@ -145,56 +145,89 @@ double Chain::AllowedTurn(int sign) const {
   // |WrapAngle(...)| <= pi, so a limit of pi or more never binds.
   if (size() == 1 || omega >= kPi) return kPi;
   if (IsTrailer()) return TrailerAllowedTurn(sign);
-  // Turning in place moves only the head: the headings that fit form one interval for as long
-  // as the chain does not drive, so it is worked out once per place and direction.
-  // Worked out from the heading the chain stopped driving at, whenever first asked: the
-  // answer is then the same whether it was asked before or after turns in place.
-  TurnRoom& room = sign >= 0 ? ccw_room_ : cw_room_;
-  if (!room.valid) {
-    room.from_heading = room_heading_;
-    room.turn = ComputeAllowedTurn(sign, room_heading_);
-    room.valid = true;
-  }
-  const double direction = sign >= 0 ? 1.0 : -1.0;
-  double turned = direction * WrapAngle(head_heading_ - room.from_heading);
-  // The head's heading stays within the joint range, which spans 2 omega < 2 pi, so the true
-  // turn lies in [room.turn - 2 omega, room.turn]; a full-range turn of pi (omega = 90
-  // degrees, from one limit to the other) wraps to -pi and must count as pi.
-  if (turned < room.turn - 2.0 * omega - kJointSlack) turned += 2.0 * kPi;
-  return std::max(0.0, room.turn - turned);
+  TurnRoom& room = StartedRoom(sign);
+  while (!room.done) RefineRoom(room);
+  return RoomLeft(room, room.fitting);
 }
 
-double Chain::ComputeAllowedTurn(int sign, double heading_now) const {
+bool Chain::AllowedTurnPasses(int sign, const std::function<bool(double)>& test) const {
   const double omega = def_.max_joint_angle;
-  const double direction = sign >= 0 ? 1.0 : -1.0;
+  if (size() == 1 || omega >= kPi) return test(kPi);
+  if (IsTrailer()) return test(TrailerAllowedTurn(sign));
+  TurnRoom& room = StartedRoom(sign);
+  // The search's answer lies in [fitting, failing]; where what is left of both ends decides
+  // the test, the rest of the search is not needed (most turns asked about are far inside).
+  while (!room.done) {
+    if (TurnWraps(room, room.fitting) == TurnWraps(room, room.failing)) {
+      if (test(RoomLeft(room, room.fitting))) return true;
+      if (!test(RoomLeft(room, room.failing))) return false;
+    }
+    RefineRoom(room);
+  }
+  return test(RoomLeft(room, room.fitting));
+}
+
+// Turning in place moves only the head: the headings that fit form one interval for as long
+// as the chain does not drive, so it is searched for once per place and direction, from the
+// heading the chain stopped driving at, whenever first asked: the answer is then the same
+// whether it was asked before or after turns in place, and however far the search had gone.
+Chain::TurnRoom& Chain::StartedRoom(int sign) const {
+  TurnRoom& room = sign >= 0 ? ccw_room_ : cw_room_;
+  if (room.valid) return room;
+  room = TurnRoom{};
+  room.valid = true;
+  room.from_heading = room_heading_;
+  room.direction = sign >= 0 ? 1.0 : -1.0;
+  const double omega = def_.max_joint_angle;
   // During the turn in place only the head's joint moves, by exactly the turn.
-  const double head_joint = WrapAngle(heading_now - RakePose(1).heading);
-  const double head_room = std::max(0.0, omega - direction * head_joint);
-  if (FrontOnOneSegment()) return head_room;
+  const double head_joint = WrapAngle(room.from_heading - RakePose(1).heading);
+  const double head_room = std::max(0.0, omega - room.direction * head_joint);
+  room.done = true;
+  room.fitting = head_room;
+  if (FrontOnOneSegment()) return room;
   // A turn may not stop at a heading from which a follower would leap, so it may not enter
   // one: the room ends where the first such heading begins.
-  const double room = robot_detail::LeapFreeTurn(path_, s_, heading_now, def_.hitch_spacing,
-                                                 sign, head_room);
-  const double limit = omega + kJointSlack;
-  const auto fits = [&](double turn) {
-    const double heading = heading_now + direction * turn;
-    if (robot_detail::ChordJumpsDrivingOn(path_, s_, heading, def_.hitch_spacing)) {
-      return false;
-    }
-    return robot_detail::MaxJointDrivingOn(path_, s_, FrontBackArc(),
-                                           heading, def_.hitch_spacing,
-                                           size(), limit) <= limit;
-  };
-  if (fits(room)) return room;
+  room.fitting = robot_detail::LeapFreeTurn(path_, s_, room.from_heading, def_.hitch_spacing,
+                                            sign, head_room);
+  if (TurnFitsDrivingOn(room, room.fitting)) return room;
   // Bisection keeps `fitting` a turn that fits (0 does: the path so far was checked when its
   // last turn was made, and driving on after a reverse repeats that drive).
-  double fitting = 0.0;
-  double failing = room;
-  while (failing - fitting > kTurnResolution) {
-    const double mid = 0.5 * (fitting + failing);
-    (fits(mid) ? fitting : failing) = mid;
-  }
-  return fitting;
+  room.failing = room.fitting;
+  room.fitting = 0.0;
+  room.done = !(room.failing - room.fitting > kTurnResolution);
+  return room;
+}
+
+void Chain::RefineRoom(TurnRoom& room) const {
+  assert(room.valid && !room.done);
+  const double mid = 0.5 * (room.fitting + room.failing);
+  (TurnFitsDrivingOn(room, mid) ? room.fitting : room.failing) = mid;
+  room.done = !(room.failing - room.fitting > kTurnResolution);
+}
+
+// A turn fits if no joint exceeds the limit during it or at any moment of the straight drive
+// after it (MaxJointDrivingOn), and no follower leaps on that drive.
+bool Chain::TurnFitsDrivingOn(const TurnRoom& room, double turn) const {
+  const double limit = def_.max_joint_angle + kJointSlack;
+  const double heading = room.from_heading + room.direction * turn;
+  if (robot_detail::ChordJumpsDrivingOn(path_, s_, heading, def_.hitch_spacing)) return false;
+  return robot_detail::MaxJointDrivingOn(path_, s_, FrontBackArc(), heading, def_.hitch_spacing,
+                                         size(), limit) <= limit;
+}
+
+// The head's heading stays within the joint range, which spans 2 omega < 2 pi, so the true
+// turn made since the search lies in [turn - 2 omega, turn]; a full-range turn of pi (omega =
+// 90 degrees, from one limit to the other) wraps to -pi and must count as pi.
+bool Chain::TurnWraps(const TurnRoom& room, double turn) const {
+  const double turned = room.direction * WrapAngle(head_heading_ - room.from_heading);
+  return turned < turn - 2.0 * def_.max_joint_angle - kJointSlack;
+}
+
+// What is left of a room of `turn` from the search's heading, after the turns made since.
+double Chain::RoomLeft(const TurnRoom& room, double turn) const {
+  double turned = room.direction * WrapAngle(head_heading_ - room.from_heading);
+  if (TurnWraps(room, turn)) turned += 2.0 * kPi;
+  return std::max(0.0, turn - turned);
 }
 
 double Chain::ReversibleDistance() const { return std::max(0.0, s_ - ChainLength(def_)); }
@@ -202,7 +235,10 @@ double Chain::ReversibleDistance() const { return std::max(0.0, s_ - ChainLength
 double Chain::Turn(double delta) {
   if (!std::isfinite(delta) || delta == 0.0) return 0.0;
   const int sign = delta > 0.0 ? 1 : -1;
-  const double made = sign * std::min(std::abs(delta), AllowedTurn(sign));
+  // sign * min(|delta|, AllowedTurn(sign)), without the whole search when delta fits.
+  const double want = std::abs(delta);
+  const bool fits = AllowedTurnPasses(sign, [want](double room) { return room >= want; });
+  const double made = sign * (fits ? want : AllowedTurn(sign));
   head_heading_ = WrapAngle(head_heading_ + made);
   if (IsTrailer()) trailer_poses_.front().heading = head_heading_;
   mid_move_.clear();

@@ -265,13 +265,18 @@ void Simulator::CheckEndOrSense() {
   // Worked out only if the planner asks (most steps drive on); the chain answers from the
   // place it stopped at, so asking later in the step gives the same bits.
   State* state = &s;
-  observation_.allowed_turn = TurnLimits([state](int sign) {
+  const auto timed = [state](const auto& ask) {
     const auto start = std::chrono::steady_clock::now();
-    const double room = state->chain.AllowedTurn(sign);
+    const auto answer = ask(state->chain);
     state->turn_limit_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return room;
-  });
+    return answer;
+  };
+  observation_.allowed_turn = TurnLimits(
+      [timed](int sign) { return timed([sign](const Chain& c) { return c.AllowedTurn(sign); }); },
+      [timed](int sign, const TurnLimits::Test& test) {
+        return timed([&](const Chain& c) { return c.AllowedTurnPasses(sign, test); });
+      });
   observation_.reversible_distance = s.chain.ReversibleDistance();
   observation_.reverse_jackknifed = s.jackknifed;
 }

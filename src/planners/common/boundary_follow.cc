@@ -108,7 +108,7 @@ std::optional<MotionCommand> BoundaryFollower::Unbox(const Observation& observat
   // Turn in place toward the nearest free direction as far as the joint limit allows.
   if (first_free) {
     const double turn = WrapAngle(*first_free - head.heading);
-    if (AllowedTurn(observation, turn) > kAngleTolerance) {
+    if (TurnRoomAbove(observation, turn, kAngleTolerance)) {
       return MotionCommand{CommandType::kTurn, ClampTurn(observation, turn)};
     }
   }

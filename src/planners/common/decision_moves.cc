@@ -42,7 +42,7 @@ bool HeadAtGoal(const Observation& observation, const Problem& problem, PlannerO
 std::optional<MotionCommand> FaceGoalTurn(const Observation& observation, Vec2 goal,
                                           double angle_tolerance) {
   const double turn = TurnNeeded(observation, goal);
-  if (std::abs(turn) > angle_tolerance && AllowedTurn(observation, turn) > angle_tolerance) {
+  if (std::abs(turn) > angle_tolerance && TurnRoomAbove(observation, turn, angle_tolerance)) {
     return MotionCommand{CommandType::kTurn, ClampTurn(observation, turn)};
   }
   return std::nullopt;

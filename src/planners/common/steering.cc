@@ -9,14 +9,27 @@ double AllowedTurn(const Observation& observation, double turn) {
   return observation.allowed_turn.Toward(turn);
 }
 
+// Each is an expression of the limit on turn's side, asked as a test where it can be (Passes):
+// the test's answer, and so the bits, are those of the expression on the whole limit.
 double ClampTurn(const Observation& observation, double turn) {
-  return std::copysign(std::min(std::abs(turn), AllowedTurn(observation, turn)), turn);
+  // copysign(min(|turn|, limit), turn)
+  const double want = std::abs(turn);
+  if (observation.allowed_turn.Passes(turn, [want](double limit) { return limit >= want; })) {
+    return std::copysign(want, turn);
+  }
+  return std::copysign(AllowedTurn(observation, turn), turn);
 }
 
 bool TurnFits(const Observation& observation, double turn, double tolerance) {
   // A turn within the tolerance fits whatever the limit (>= 0): no need to work it out.
-  if (std::abs(turn) <= tolerance) return true;
-  return std::abs(turn) <= AllowedTurn(observation, turn) + tolerance;
+  const double want = std::abs(turn);
+  if (want <= tolerance) return true;
+  return observation.allowed_turn.Passes(
+      turn, [want, tolerance](double limit) { return want <= limit + tolerance; });
+}
+
+bool TurnRoomAbove(const Observation& observation, double turn, double value) {
+  return observation.allowed_turn.Passes(turn, [value](double limit) { return limit > value; });
 }
 
 double TurnNeeded(const Observation& observation, Vec2 target) {
@@ -31,7 +44,7 @@ MoveResult SteerTo(const Observation& observation, Vec2 target, const KnownPoint
   if (distance <= params.arrive_tolerance) return {MoveState::kArrived, {}};
   const double turn = TurnNeeded(observation, target);
   if (std::abs(turn) > params.angle_tolerance) {
-    if (AllowedTurn(observation, turn) > params.angle_tolerance) {
+    if (TurnRoomAbove(observation, turn, params.angle_tolerance)) {
       return {MoveState::kMoving, {CommandType::kTurn, ClampTurn(observation, turn)}};
     }
     // Joint limit reached: creep forward so the chain straightens behind the head.

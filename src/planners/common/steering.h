@@ -34,6 +34,8 @@ double AllowedTurn(const Observation& observation, double turn);
 double ClampTurn(const Observation& observation, double turn);
 /// Whether the joint limit permits the whole of `turn` [rad] now, to within `tolerance`.
 bool TurnFits(const Observation& observation, double turn, double tolerance = kAngleTolerance);
+/// AllowedTurn(observation, turn) > value, with as little of the search as the answer needs.
+bool TurnRoomAbove(const Observation& observation, double turn, double value);
 
 /// One step toward `target`: turn in place until facing it, then drive straight. When the
 /// joint limit stops a turn short, creep forward `nudge` metres (if that is free) so the

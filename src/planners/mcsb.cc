@@ -141,7 +141,7 @@ void McsbPlanner::Perceive(const Observation& observation) {
         scan, ExtractFeatures(scan, features_),
         params_.use_memory ? &memory_ : nullptr);
     if (params_.use_memory) {
-      for (const Vec2& p : update.static_points) Remember(p);
+      for (const Vec2& p : update.static_points) memory_.Insert(p);
     }
     // The proof holds for a static world: S_obs may keep a moving obstacle's returns from
     // before it was classed, which could close a gap that is open.
@@ -152,7 +152,7 @@ void McsbPlanner::Perceive(const Observation& observation) {
     }
     identification_time_ = update.identification_time;
   } else if (params_.use_memory) {
-    for (const Vec2& p : scan_points_) Remember(p);
+    for (const Vec2& p : scan_points_) memory_.Insert(p);
   }
   if (params_.use_memory && problem().chain.kinematics == Kinematics::kTrailer) {
     ForgetUnderBody(observation);
@@ -168,16 +168,6 @@ void McsbPlanner::ForgetUnderBody(const Observation& observation) {
   for (const Pose2& pose : observation.rakes) memory_.EraseWithin(pose.position, inside);
 }
 
-void McsbPlanner::Remember(Vec2 p) {
-  if (memory_.size() == 0) {
-    known_box_ = Aabb{p, p};
-  } else {
-    known_box_.min = {std::min(known_box_.min.x, p.x), std::min(known_box_.min.y, p.y)};
-    known_box_.max = {std::max(known_box_.max.x, p.x), std::max(known_box_.max.y, p.y)};
-  }
-  memory_.Insert(p);
-}
-
 std::optional<std::string> McsbPlanner::ProveUnreachable(const Observation& observation) {
   // Only S_obs can enclose (moving obstacles pass), and only what is new can change the
   // verdict: the proof runs again once the memory has grown.
@@ -190,7 +180,7 @@ std::optional<std::string> McsbPlanner::ProveUnreachable(const Observation& obse
   options.radius = radius_;
   options.allowance = proof_allowance_;
   options.goal_tolerance = problem().goal_tolerance;
-  std::vector<Vec2> points = CollectPoints(memory_, known_box_);
+  std::vector<Vec2> points = CollectPoints(memory_, memory_.bounds());
   // What this scan sees through is gone (stale), as in every other check (KnownPoints).
   std::erase_if(points, [&](Vec2 p) { return ScanSeesThrough(*current_scan_, p, kStaleMargin); });
   const EnclosureResult result =

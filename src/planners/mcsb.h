@@ -100,9 +100,8 @@ class McsbPlanner : public DecisionEngine {
   double IdentificationTime() const override { return identification_time_; }
   std::optional<std::string> ProveUnreachable(const Observation& observation) override;
 
-  /// Stores a static point in S_obs and grows known_box_.
+  /// Erases S_obs points under the rakes' bodies (the body is not an obstacle).
   void ForgetUnderBody(const Observation& observation);
-  void Remember(Vec2 p);
   void AddEscapeSubGoals(const Observation& observation, std::size_t waypoint);
   std::optional<std::size_t> BestCandidate(const Observation& observation,
                                            std::optional<Vec2>* via);
@@ -125,7 +124,6 @@ class McsbPlanner : public DecisionEngine {
   double corner_cut_ = 0.0;  ///< [m] trailers: TrailerCornerCut, kept round static obstacles
   FeatureParams features_;  ///< params_.features with delta_d_min raised above the noise
   double proof_allowance_ = 0.0;  ///< [m] range noise the enclosure proof allows for
-  Aabb known_box_;                ///< bounding box of S_obs (valid when memory_ is not empty)
   std::size_t proved_with_ = 0;   ///< S_obs size at the last enclosure attempt
   bool seen_moving_ = false;      ///< a moving obstacle has been classed: no enclosure proof
   PointMemory memory_;

@@ -9,7 +9,7 @@ robot navigation", Robotics and Autonomous Systems 121, 2019, ran bug algorithms
 generated indoor floors and report success and the path length over an 8-connected grid A*.
 Per planner (rows of the family only): runs, success, then over the reached runs the median
 and mean of path / optimal_m (the disc's optimum) and of path / astar8_m (their yardstick),
-and their published figures where they give one (read from their figures, as quoted in
+their published figures where they give one, and how the other runs ended (read from their figures, as quoted in
 centibug's issue 12). Several runs.csv files are read as one table (a planner in two of
 them: both sets of rows count). --astar-from takes astar8_m per scenario from another
 runs.csv (a file written before the column existed has it empty). Exit code 1 on a
@@ -88,8 +88,9 @@ def main(argv):
     for r in rows:
         by_planner[r["planner"]].append(r)
     print("| planner | runs | success | path / optimum (median, mean) "
-          "| path / A* 8-conn. (median, mean) | McGuire et al.: success, path / A* |")
-    print("|---|---:|---:|---:|---:|---:|")
+          "| path / A* 8-conn. (median, mean) | McGuire et al.: success, path / A* "
+          "| unreachable / stuck / timeout / collision |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
     for planner in sorted(by_planner, key=lambda p: (-sum(
             r["outcome"] == "reached" for r in by_planner[p]), p)):
         group = by_planner[planner]
@@ -98,8 +99,10 @@ def main(argv):
         astar = stat(ratios(group, "astar8_m"))
         published = PUBLISHED.get(planner)
         theirs = f"{published[0]:.2f}, ~{published[1]}" if published else "-"
+        ends = " / ".join(str(sum(r["outcome"] == o for r in group))
+                          for o in ("unreachable", "stuck", "timeout", "collision"))
         print(f"| {planner} | {len(group)} | {100.0 * reached / len(group):.1f} % "
-              f"| {optimum[0]}, {optimum[1]} | {astar[0]}, {astar[1]} | {theirs} |")
+              f"| {optimum[0]}, {optimum[1]} | {astar[0]}, {astar[1]} | {theirs} | {ends} |")
 
 
 if __name__ == "__main__":

@@ -34,8 +34,9 @@ def test_ratios_over_reached_runs_of_the_family(tmp_path):
     assert run.returncode == 0, run.stderr
     rows = table(run.stdout)
     # bug2: ratios 2 and 4 over the optimum, 2.5 and 4 over A*; McGuire's Bug2 beside it.
-    assert rows["bug2"] == "| bug2 | 3 | 66.7 % | 3.00, 3.00 | 3.25, 3.25 | 0.78, ~3.15 |"
-    assert rows["mcsb"] == "| mcsb | 1 | 100.0 % | 1.20, 1.20 | -, - | - |"
+    assert rows["bug2"] == ("| bug2 | 3 | 66.7 % | 3.00, 3.00 | 3.25, 3.25 | 0.78, ~3.15 "
+                            "| 0 / 0 / 1 / 0 |")
+    assert rows["mcsb"] == "| mcsb | 1 | 100.0 % | 1.20, 1.20 | -, - | - | 0 / 0 / 0 / 0 |"
     assert set(rows) == {"bug2", "mcsb"}
 
 
@@ -62,5 +63,6 @@ def test_astar_from_another_file_and_several_files(tmp_path):
     assert run.returncode == 0, run.stderr
     rows = table(run.stdout)
     # bug1's A* ratios come from new.csv's scenarios: 30 / 10 and 30 / 5.
-    assert rows["bug1"] == "| bug1 | 2 | 100.0 % | 3.00, 3.00 | 4.50, 4.50 | - |"
-    assert rows["com"] == "| com | 2 | 50.0 % | 2.00, 2.00 | 2.00, 2.00 | 0.59, ~2.7 |"
+    assert rows["bug1"] == "| bug1 | 2 | 100.0 % | 3.00, 3.00 | 4.50, 4.50 | - | 0 / 0 / 0 / 0 |"
+    assert rows["com"] == ("| com | 2 | 50.0 % | 2.00, 2.00 | 2.00, 2.00 | 0.59, ~2.7 "
+                           "| 0 / 1 / 0 / 0 |")

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -58,6 +59,31 @@ TEST(SimulatorStep, StepByStepIsRunBitForBit) {
     }
     EXPECT_EQ(TraceHash(simulator.trace()), TraceHash(whole));
   }
+}
+
+// Observation::allowed_turn is worked out from the chain when asked: a copy kept past its
+// step, past the run's end or past the simulator answers what it was asked in its step and
+// throws for the rest, never asking a chain that moved on or is gone.
+TEST(SimulatorStep, KeptObservationsNeverAskAChainThatMovedOn) {
+  const ScenarioDef scenario = LoadScenario(kScenarios + "u_trap.yaml");
+  const World world = BuildWorld(scenario);
+  Observation asked;
+  Observation unasked;
+  {
+    Simulator simulator = MakeSimulator(scenario, world);
+    simulator.Reset();
+    asked = simulator.observation();
+    unasked = simulator.observation();  // shares the answers of `asked`
+    const double ccw = asked.allowed_turn.ccw();
+    simulator.Step();
+    EXPECT_EQ(asked.allowed_turn.ccw(), ccw);
+    EXPECT_THROW((void)asked.allowed_turn.cw(), std::logic_error);
+    EXPECT_THROW((void)unasked.allowed_turn.cw(), std::logic_error);
+    while (simulator.Step()) {
+    }
+    unasked = simulator.observation();  // the last one, its chain gone with the run's end
+  }
+  EXPECT_THROW((void)unasked.allowed_turn.Toward(-1.0), std::logic_error);
 }
 
 TEST(SimulatorStep, DecisionsFromOutsideDriveTheChain) {

@@ -181,7 +181,8 @@ Simulator::Simulator(const World& world, Problem problem, SimConfig config,
       config_(config),
       planner_(std::move(planner)) {}
 
-Simulator::~Simulator() = default;
+// Copies of the last observation may outlive the chain their turn limits would ask.
+Simulator::~Simulator() { observation_.allowed_turn.Expire(); }
 
 void Simulator::SetPlanner(std::unique_ptr<Planner> planner) { planner_ = std::move(planner); }
 
@@ -189,10 +190,12 @@ void Simulator::Finish(Outcome outcome, std::string reason) {
   trace_.outcome = outcome;
   trace_.reason = std::move(reason);
   done_ = true;
+  observation_.allowed_turn.Expire();
   state_.reset();
 }
 
 void Simulator::Reset() {
+  observation_.allowed_turn.Expire();
   trace_ = Trace{};
   trace_.problem = problem_;
   done_ = false;
@@ -438,6 +441,7 @@ bool Simulator::Step(Decision decision) {
 Trace Simulator::TakeTrace() {
   Trace trace = std::move(trace_);
   trace_ = Trace{};
+  observation_.allowed_turn.Expire();
   state_.reset();
   done_ = true;
   return trace;

@@ -55,22 +55,37 @@ TEST(TurnLimits, AfterExpiryAnAnsweredValueStaysAndAnUnaskedOneThrows) {
 
 std::uint64_t Bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
+// Two identical chains with a joint limit that bites (0.6 rad) for the twin tests below.
+struct TwinChains {
+  ChainDef def = [] {
+    ChainDef d;
+    d.rakes = 6;
+    d.max_joint_angle = 0.6;
+    return d;
+  }();
+  Chain a{def, {{0.0, 0.0}, 0.0}};
+  Chain b{def, {{0.0, 0.0}, 0.0}};
+  /// With probability 0.4 drives both by the same random distance; says whether it did.
+  bool MaybeDriveBoth(Rng& rng) {
+    if (rng.Uniform() >= 0.4) return false;
+    const double distance = rng.Uniform(0.005, 0.05);
+    a.Forward(distance);
+    b.Forward(distance);
+    return true;
+  }
+};
+
 // Two chains take the same random drives and turns; one asks AllowedTurn both ways after
 // every move (as the simulator did before asking lazily), the other first asks only after
 // the turns in place that follow. Their answers must agree to the bit, and so their turns.
 TEST(TurnLimits, ChainRoomHasTheSameBitsWhenFirstAskedAfterTurnsInPlace) {
-  ChainDef def;
-  def.rakes = 6;
-  def.max_joint_angle = 0.6;
-  Chain eager(def, {{0.0, 0.0}, 0.0});
-  Chain lazy(def, {{0.0, 0.0}, 0.0});
+  TwinChains twins;
+  Chain& eager = twins.a;
+  Chain& lazy = twins.b;
   Rng rng(19);
   int turns_cut = 0;
   for (int move = 0; move < 400; ++move) {
-    if (rng.Uniform() < 0.4) {
-      const double distance = rng.Uniform(0.005, 0.05);
-      eager.Forward(distance);
-      lazy.Forward(distance);
+    if (twins.MaybeDriveBoth(rng)) {
       (void)eager.AllowedTurn(+1);
       (void)eager.AllowedTurn(-1);
       continue;
@@ -91,21 +106,14 @@ TEST(TurnLimits, ChainRoomHasTheSameBitsWhenFirstAskedAfterTurnsInPlace) {
 // test as the whole limit would, and turns by the same bits as one whose searches all ran to
 // the end.
 TEST(TurnLimits, PassesAnswersAsTheWholeLimitWould) {
-  ChainDef def;
-  def.rakes = 6;
-  def.max_joint_angle = 0.6;
-  Chain whole(def, {{0.0, 0.0}, 0.0});
-  Chain partial(def, {{0.0, 0.0}, 0.0});
+  TwinChains twins;
+  Chain& whole = twins.a;
+  Chain& partial = twins.b;
   Rng rng(23);
   int passed = 0;
   int failed = 0;
   for (int move = 0; move < 400; ++move) {
-    if (rng.Uniform() < 0.4) {
-      const double distance = rng.Uniform(0.005, 0.05);
-      whole.Forward(distance);
-      partial.Forward(distance);
-      continue;
-    }
+    if (twins.MaybeDriveBoth(rng)) continue;
     for (int ask = 0; ask < 3; ++ask) {
       const int sign = rng.Uniform() < 0.5 ? 1 : -1;
       const double value = rng.Uniform(0.0, 0.7);

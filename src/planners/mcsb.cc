@@ -82,7 +82,10 @@ double McsbPlanner::ResetRules(const Problem& problem) {
   seen_moving_ = false;
   memory_ = PointMemory{};
   scan_points_.clear();
-  tracker_ = ObstacleTracker{};
+  // A return counts against an old beam's free range only beyond the noise: 3 sigma more.
+  TrackerParams tracking;
+  tracking.free_margin += kNoiseSigmas * sigma;
+  tracker_ = ObstacleTracker{tracking};
   moving_.clear();
   virtual_.clear();
   identification_time_ = 0.0;

@@ -233,8 +233,10 @@ class Chain {
   /// One bisection step of a search that is not done.
   void RefineRoom(TurnRoom& room) const;
   bool TurnFitsDrivingOn(const TurnRoom& room, double turn) const;
-  /// The turn made since the search passed -pi: count it as the full-range turn it is.
-  bool TurnWraps(const TurnRoom& room, double turn) const;
+  /// The head's turn in place since the search began, in its direction (wrapped to a half turn).
+  double TurnedSince(const TurnRoom& room) const;
+  /// That turn, against a room of `turn`, passed -pi: it counts as the full-range turn it is.
+  bool TurnWraps(double turned, double turn) const;
   /// What is left of a room of `turn` after the turns in place made since the search.
   double RoomLeft(const TurnRoom& room, double turn) const;
   mutable TurnRoom ccw_room_;

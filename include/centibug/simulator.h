@@ -123,6 +123,8 @@ class Simulator {
 
   void CheckEndOrSense();
   void Finish(Outcome outcome, std::string reason);
+  /// Frees the run's state, expiring the turn limits that observation copies would ask of it.
+  void DropState();
 
   const World* world_;
   Problem problem_;

@@ -25,15 +25,23 @@ bool AnyEdgesIntersect(const Polygon& a, const Polygon& b) {
   return false;
 }
 
+bool BoxesMeet(const Polygon& a, const Polygon& b) {
+  return Overlaps(Expanded(BoundsOf(a), kGeomEps), BoundsOf(b));
+}
+
+// One lies wholly inside the other (then any of its vertices is inside): for two non-empty
+// polygons whose boundaries do not meet.
+bool OneInsideOther(const Polygon& a, const Polygon& b) {
+  return PointInPolygon(a.vertices[0], b) || PointInPolygon(b.vertices[0], a);
+}
+
 }  // namespace
 
 bool PolygonsOverlap(const Polygon& a, const Polygon& b) {
   if (a.vertices.empty() || b.vertices.empty()) return false;
-  if (!Overlaps(Expanded(BoundsOf(a), kGeomEps), BoundsOf(b))) return false;
-  // Works for simple non-convex polygons: either the boundaries meet, or one lies wholly
-  // inside the other (then any of its vertices is inside).
-  return AnyEdgesIntersect(a, b) || PointInPolygon(a.vertices[0], b) ||
-         PointInPolygon(b.vertices[0], a);
+  if (!BoxesMeet(a, b)) return false;
+  // Works for simple non-convex polygons: either the boundaries meet, or one lies inside.
+  return AnyEdgesIntersect(a, b) || OneInsideOther(a, b);
 }
 
 bool PolygonCircleOverlap(const Polygon& polygon, const Circle& circle) {
@@ -77,10 +85,7 @@ double DistancePolygonPolygon(const Polygon& a, const Polygon& b) {
     for (const Vec2 v : a.vertices) best = std::min(best, DistancePointSegment(v, eb));
   }
   // As PolygonsOverlap: boxes apart, no overlap; else edges that meet, or one inside the other.
-  if (Overlaps(Expanded(BoundsOf(a), kGeomEps), BoundsOf(b)) &&
-      (best <= kGeomEps || PointInPolygon(a.vertices[0], b) || PointInPolygon(b.vertices[0], a))) {
-    return 0.0;
-  }
+  if (BoxesMeet(a, b) && (best <= kGeomEps || OneInsideOther(a, b))) return 0.0;
   return best;
 }
 

@@ -151,14 +151,14 @@ double Chain::AllowedTurn(int sign) const {
 }
 
 bool Chain::AllowedTurnPasses(int sign, const std::function<bool(double)>& test) const {
-  const double omega = def_.max_joint_angle;
-  if (size() == 1 || omega >= kPi) return test(kPi);
-  if (IsTrailer()) return test(TrailerAllowedTurn(sign));
+  // No search behind these: AllowedTurn answers at once.
+  if (size() == 1 || def_.max_joint_angle >= kPi || IsTrailer()) return test(AllowedTurn(sign));
   TurnRoom& room = StartedRoom(sign);
   // The search's answer lies in [fitting, failing]; where what is left of both ends decides
   // the test, the rest of the search is not needed (most turns asked about are far inside).
   while (!room.done) {
-    if (TurnWraps(room, room.fitting) == TurnWraps(room, room.failing)) {
+    const double turned = TurnedSince(room);
+    if (TurnWraps(turned, room.fitting) == TurnWraps(turned, room.failing)) {
       if (test(RoomLeft(room, room.fitting))) return true;
       if (!test(RoomLeft(room, room.failing))) return false;
     }
@@ -218,15 +218,18 @@ bool Chain::TurnFitsDrivingOn(const TurnRoom& room, double turn) const {
 // The head's heading stays within the joint range, which spans 2 omega < 2 pi, so the true
 // turn made since the search lies in [turn - 2 omega, turn]; a full-range turn of pi (omega =
 // 90 degrees, from one limit to the other) wraps to -pi and must count as pi.
-bool Chain::TurnWraps(const TurnRoom& room, double turn) const {
-  const double turned = room.direction * WrapAngle(head_heading_ - room.from_heading);
+double Chain::TurnedSince(const TurnRoom& room) const {
+  return room.direction * WrapAngle(head_heading_ - room.from_heading);
+}
+
+bool Chain::TurnWraps(double turned, double turn) const {
   return turned < turn - 2.0 * def_.max_joint_angle - kJointSlack;
 }
 
 // What is left of a room of `turn` from the search's heading, after the turns made since.
 double Chain::RoomLeft(const TurnRoom& room, double turn) const {
-  double turned = room.direction * WrapAngle(head_heading_ - room.from_heading);
-  if (TurnWraps(room, turn)) turned += 2.0 * kPi;
+  double turned = TurnedSince(room);
+  if (TurnWraps(turned, turn)) turned += 2.0 * kPi;
   return std::max(0.0, turn - turned);
 }
 

@@ -182,7 +182,12 @@ Simulator::Simulator(const World& world, Problem problem, SimConfig config,
       planner_(std::move(planner)) {}
 
 // Copies of the last observation may outlive the chain their turn limits would ask.
-Simulator::~Simulator() { observation_.allowed_turn.Expire(); }
+Simulator::~Simulator() { DropState(); }
+
+void Simulator::DropState() {
+  observation_.allowed_turn.Expire();
+  state_.reset();
+}
 
 void Simulator::SetPlanner(std::unique_ptr<Planner> planner) { planner_ = std::move(planner); }
 
@@ -190,12 +195,11 @@ void Simulator::Finish(Outcome outcome, std::string reason) {
   trace_.outcome = outcome;
   trace_.reason = std::move(reason);
   done_ = true;
-  observation_.allowed_turn.Expire();
-  state_.reset();
+  DropState();
 }
 
 void Simulator::Reset() {
-  observation_.allowed_turn.Expire();
+  DropState();
   trace_ = Trace{};
   trace_.problem = problem_;
   done_ = false;
@@ -441,8 +445,7 @@ bool Simulator::Step(Decision decision) {
 Trace Simulator::TakeTrace() {
   Trace trace = std::move(trace_);
   trace_ = Trace{};
-  observation_.allowed_turn.Expire();
-  state_.reset();
+  DropState();
   done_ = true;
   return trace;
 }

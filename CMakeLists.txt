@@ -121,7 +121,7 @@ centibug_module(centibug_planners SOURCES
   planners/common/own_path.cc
   planners/common/reactive.cc
   planners/common/point_memory.cc planners/common/scan_features.cc
-  planners/common/scan_filter.cc planners/common/steering.cc
+  planners/common/scan_filter.cc planners/common/scan_localizer.cc planners/common/steering.cc
   planners/common/sub_goals.cc planners/common/sudden_point_bug.cc
   planners/common/trailer_sweep.cc
   planners/common/virtual_obstacle.cc)

@@ -68,6 +68,7 @@ void BoundaryBugBase::Reset(const Problem& problem) {
   steer.radius = clearance_;
   steer.nudge = follow_.drive_step;
   steer.arrive_tolerance = kArrived;
+  SteerTolerances(problem, &steer);
   leg_ = StraightLeg{};
   leg_.Configure(steer, follow_.creep_limit);
   follower_ = BoundaryFollower{};

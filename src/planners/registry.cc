@@ -14,6 +14,7 @@
 
 #include "planners/calibration.h"
 #include "planners/common/body_guard.h"
+#include "planners/common/scan_localizer.h"
 #include "planners/family.h"
 #include "planners/mcsb.h"
 
@@ -138,12 +139,14 @@ std::unique_ptr<Planner> MakePlanner(const std::string& name, const PlannerParam
   const PlannerInfo* info = FindPlanner(name);
   if (info == nullptr) throw std::invalid_argument("unknown planner '" + name + "'");
   std::unique_ptr<Planner> planner = info->make(ResolveParams(*info, given));
-  // Built-in planners plan for the head; the guard keeps it out of its own chain. A user's
-  // planner is run as written (it may well mean to test exactly that).
+  // Built-in planners plan for the head; the guard keeps it out of its own chain, and with
+  // drifting odometry they see their poses corrected against the scans (the guard too). A
+  // user's planner is run as written (it may well mean to test exactly that).
   const std::vector<PlannerInfo>& built_in = PlannerRegistry();
   const bool is_built_in = std::any_of(built_in.begin(), built_in.end(),
                                        [&](const PlannerInfo& row) { return row.name == name; });
-  return is_built_in ? planner_common::GuardBody(std::move(planner)) : std::move(planner);
+  if (!is_built_in) return planner;
+  return planner_common::Localize(planner_common::GuardBody(std::move(planner)));
 }
 
 }  // namespace centibug

@@ -216,7 +216,7 @@ std::optional<MotionCommand> DecisionEngine::Handle(const Observation& observati
   // Creeping to ease the joint limit. A target too close to reach that way would be circled
   // for ever: give it up once the creep has covered more than the chain's length.
   if (state == MoveState::kMoving &&
-      CreptTooFar(observation, steer.command, target, steer_.angle_tolerance, creep_limit_,
+      CreptTooFar(observation, steer.command, target, steer_, creep_limit_,
                   &moving.creep)) {
     state = MoveState::kBlocked;
   }

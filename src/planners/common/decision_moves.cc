@@ -25,6 +25,7 @@ SteerParams ChainSteerParams(const Problem& problem, double radius) {
   steer.radius = radius;
   steer.nudge = std::max(0.25 * problem.chain.hitch_spacing, 0.005);
   steer.arrive_tolerance = std::min(steer.arrive_tolerance, 0.5 * problem.goal_tolerance);
+  SteerTolerances(problem, &steer);
   return steer;
 }
 

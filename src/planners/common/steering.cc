@@ -43,7 +43,7 @@ MoveResult SteerTo(const Observation& observation, Vec2 target, const KnownPoint
   const double distance = Distance(head.position, target);
   if (distance <= params.arrive_tolerance) return {MoveState::kArrived, {}};
   const double turn = TurnNeeded(observation, target);
-  if (std::abs(turn) > params.angle_tolerance) {
+  if (!FacesTarget(observation, target, params)) {
     if (TurnRoomAbove(observation, turn, params.angle_tolerance)) {
       return {MoveState::kMoving, {CommandType::kTurn, ClampTurn(observation, turn)}};
     }
@@ -61,10 +61,22 @@ MoveResult SteerTo(const Observation& observation, Vec2 target, const KnownPoint
   return {MoveState::kMoving, {CommandType::kForward, distance}};
 }
 
+bool FacesTarget(const Observation& observation, Vec2 target, const SteerParams& params) {
+  const double turn = std::abs(TurnNeeded(observation, target));
+  if (turn <= params.angle_tolerance) return true;
+  if (params.lateral_tolerance <= 0.0 || turn >= kSmallTurn) return false;
+  const double distance = Distance(observation.rakes.front().position, target);
+  return std::sin(turn) * distance < params.lateral_tolerance;
+}
+
+void SteerTolerances(const Problem& problem, SteerParams* params) {
+  params->lateral_tolerance =
+      HasOdometryNoise(problem.chain.odometry) ? 0.5 * params->arrive_tolerance : 0.0;
+}
+
 bool CreptTooFar(const Observation& observation, const MotionCommand& command, Vec2 target,
-                 double angle_tolerance, double limit, double* creep) {
-  if (command.type != CommandType::kForward ||
-      std::abs(TurnNeeded(observation, target)) <= angle_tolerance) {
+                 const SteerParams& params, double limit, double* creep) {
+  if (command.type != CommandType::kForward || FacesTarget(observation, target, params)) {
     return false;
   }
   *creep += command.amount;
@@ -90,10 +102,9 @@ MoveResult StraightLeg::Step(const Observation& observation, const KnownPoints& 
   if (!facing_) end_ = head + UnitFromAngle(direction_) * length_;
   MoveResult result = SteerTo(observation, end_, known, params_);
   if (result.state == MoveState::kMoving && result.command.type == CommandType::kForward) {
-    if (CreptTooFar(observation, result.command, end_, params_.angle_tolerance, creep_limit_,
-                    &creep_)) {
+    if (CreptTooFar(observation, result.command, end_, params_, creep_limit_, &creep_)) {
       result = {MoveState::kBlocked, {}};
-    } else if (std::abs(TurnNeeded(observation, end_)) <= params_.angle_tolerance) {
+    } else if (FacesTarget(observation, end_, params_)) {
       facing_ = true;
     }
   }

@@ -17,7 +17,23 @@ struct SteerParams {
   double nudge = 0.03;             ///< [m] forward creep that lets the chain straighten
   double arrive_tolerance = 1e-3;  ///< [m]
   double angle_tolerance = kAngleTolerance;  ///< [rad]
+  /// [m] a turn below kSmallTurn that would move the aim at the target sideways by less
+  /// than this is not made: the head drives on (0: every turn above angle_tolerance). Set
+  /// with drifting odometry (SteerTolerances), whose corrected heading wanders by a fraction
+  /// of a milliradian a step: re-aiming for that would make every other step a turn.
+  double lateral_tolerance = 0.0;
 };
+
+/// [rad] the largest turn that SteerParams::lateral_tolerance lets be.
+inline constexpr double kSmallTurn = 0.01;
+
+/// Whether the head faces `target` as `params` count it: the turn it would need is within
+/// angle_tolerance, or small enough that lateral_tolerance lets it be.
+bool FacesTarget(const Observation& observation, Vec2 target, const SteerParams& params);
+
+/// Sets params->lateral_tolerance for the problem's odometry: half the arrive tolerance
+/// when the odometry drifts (so a target is still arrived at), else 0.
+void SteerTolerances(const Problem& problem, SteerParams* params);
 
 /// kArrived: the head is at the target; kBlocked: the move would bring the virtual circle too
 /// close to a known point, or (boundary following) no move fits at all.
@@ -47,10 +63,10 @@ MoveResult SteerTo(const Observation& observation, Vec2 target, const KnownPoint
 /// Angle the head must still turn to face `target` [rad], + = CCW.
 double TurnNeeded(const Observation& observation, Vec2 target);
 
-/// Adds a forward `command` that creeps (the head not yet facing `target` within
-/// `angle_tolerance` [rad]) to *creep [m]; whether *creep now exceeds `limit` [m].
+/// Adds a forward `command` that creeps (the head not yet facing `target`, FacesTarget) to
+/// *creep [m]; whether *creep now exceeds `limit` [m].
 bool CreptTooFar(const Observation& observation, const MotionCommand& command, Vec2 target,
-                 double angle_tolerance, double limit, double* creep);
+                 const SteerParams& params, double limit, double* creep);
 
 /// SteerTo along a direction: one straight leg of `length` [m] toward the world `direction`
 /// [rad]. While the joint limit stops the turn, the leg keeps its direction (its end moves

@@ -115,10 +115,9 @@ TEST(ScanLocalizer, OffWithoutDriftLeavesTheObservationAsItIs) {
   EXPECT_EQ(observation.scan.sensor_pose.heading, before.scan.sensor_pose.heading);
 }
 
-TEST(ScanLocalizer, KeepsTheHeadWhereItIsWhileOdometryDrifts) {
-  const World world = Room();
-  // 2 % of distance and 0.03 rad per metre: about 13 m driven, the believed head ends
-  // tens of centimetres off.
+// 2 % of distance and 0.03 rad per metre: about 13 m driven, the believed head ends tens of
+// centimetres off; the corrected one stays within 2 cm and 0.01 rad.
+void ExpectLocalised(const World& world) {
   const Errors raw = Drive(world, 0.02, 0.03, false);
   const Errors fixed = Drive(world, 0.02, 0.03, true);
   EXPECT_GT(raw.position, 0.2);
@@ -126,16 +125,14 @@ TEST(ScanLocalizer, KeepsTheHeadWhereItIsWhileOdometryDrifts) {
   EXPECT_LT(fixed.heading, 0.01) << "raw " << raw.heading;
 }
 
+TEST(ScanLocalizer, KeepsTheHeadWhereItIsWhileOdometryDrifts) { ExpectLocalised(Room()); }
+
 TEST(ScanLocalizer, WalkersDoNotDragThePose) {
   // Two walkers cross the room back and forth through the robot's view all the time.
   World world = Room();
   world.AddMoving(Circle{{0.0, 0.0}, 0.2}, BounceMotion({2.0, 0.4}, {2.0, 3.6}, 0.4));
   world.AddMoving(Circle{{0.0, 0.0}, 0.15}, BounceMotion({0.4, 2.0}, {3.6, 2.0}, 0.3));
-  const Errors raw = Drive(world, 0.02, 0.03, false);
-  const Errors fixed = Drive(world, 0.02, 0.03, true);
-  EXPECT_GT(raw.position, 0.2);
-  EXPECT_LT(fixed.position, 0.02) << "raw " << raw.position;
-  EXPECT_LT(fixed.heading, 0.01) << "raw " << raw.heading;
+  ExpectLocalised(world);
 }
 
 TEST(ScanLocalizer, LearnsTheOdometrysErrors) {

@@ -64,6 +64,11 @@ void BoundaryBugBase::Reset(const Problem& problem) {
   follow_.search = clearance_ + std::max(0.3, 4.0 * params_.step);
   follow_.drive_step = problem.chain.speed * problem.dt;
   follow_.creep_limit = std::max(ChainLength(problem.chain), 4.0 * follow_.drive_step);
+  SteerParams follow_steer;
+  follow_steer.arrive_tolerance = follow_.arrive_tolerance;
+  SteerTolerances(problem, &follow_steer);
+  follow_.arrive_tolerance = follow_steer.arrive_tolerance;
+  follow_.lateral_tolerance = follow_steer.lateral_tolerance;
   SteerParams steer;
   steer.radius = clearance_;
   steer.nudge = follow_.drive_step;

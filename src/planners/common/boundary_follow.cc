@@ -9,7 +9,6 @@ namespace centibug::planners {
 namespace {
 
 constexpr double kLengthTolerance = 1e-9;  // [m]
-constexpr double kLegArrived = 1e-6;       // [m] a following leg ends this close to its end
 
 bool Reachable(const Observation& observation, double direction) {
   return TurnFits(observation, WrapAngle(direction - observation.rakes.front().heading));
@@ -23,7 +22,8 @@ void BoundaryFollower::Start(const FollowParams& params, int side) {
   SteerParams steer;
   steer.radius = params.clearance - params.check_slack;
   steer.nudge = params.drive_step;
-  steer.arrive_tolerance = kLegArrived;
+  steer.arrive_tolerance = params.arrive_tolerance;
+  steer.lateral_tolerance = params.lateral_tolerance;
   leg_.Configure(steer, params.creep_limit);
   leg_.Cancel();
   reverses_ = 0;

@@ -23,6 +23,9 @@ struct FollowParams {
   double drive_step = 0.01;                ///< [m] v * dt: one creep of a leg
   double creep_limit = 0.3;                ///< [m] longest creep to ease the joint limit
   int max_reverses = 30;                   ///< consecutive back-ups before the follower gives up
+  /// The legs' SteerParams tolerances (SteerTolerances widens them with drifting odometry).
+  double arrive_tolerance = 1e-6;  ///< [m] a leg ends this close to its end
+  double lateral_tolerance = 0.0;  ///< [m] SteerParams::lateral_tolerance
 };
 
 /// Keeps the nearest known obstacle point on one side of the head at clearance c. Each leg: take

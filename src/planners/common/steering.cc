@@ -70,8 +70,10 @@ bool FacesTarget(const Observation& observation, Vec2 target, const SteerParams&
 }
 
 void SteerTolerances(const Problem& problem, SteerParams* params) {
-  params->lateral_tolerance =
-      HasOdometryNoise(problem.chain.odometry) ? 0.5 * params->arrive_tolerance : 0.0;
+  params->lateral_tolerance = 0.0;
+  if (!HasOdometryNoise(problem.chain.odometry)) return;
+  params->arrive_tolerance = std::max(params->arrive_tolerance, kDriftArriveTolerance);
+  params->lateral_tolerance = 0.5 * params->arrive_tolerance;
 }
 
 bool CreptTooFar(const Observation& observation, const MotionCommand& command, Vec2 target,

@@ -31,8 +31,14 @@ inline constexpr double kSmallTurn = 0.01;
 /// angle_tolerance, or small enough that lateral_tolerance lets it be.
 bool FacesTarget(const Observation& observation, Vec2 target, const SteerParams& params);
 
-/// Sets params->lateral_tolerance for the problem's odometry: half the arrive tolerance
-/// when the odometry drifts (so a target is still arrived at), else 0.
+/// [m] with drifting odometry a target counts as arrived at this close: the corrected pose
+/// (docs/algorithms/scan-localisation.md) moves by millimetres when a scan is matched, and
+/// a micrometre target would be circled for ever.
+inline constexpr double kDriftArriveTolerance = 0.005;
+
+/// With drifting odometry: raises params->arrive_tolerance to kDriftArriveTolerance and sets
+/// the lateral tolerance to half of it (so a target is still arrived at); else leaves the
+/// arrive tolerance and sets the lateral one to 0.
 void SteerTolerances(const Problem& problem, SteerParams* params);
 
 /// kArrived: the head is at the target; kBlocked: the move would bring the virtual circle too

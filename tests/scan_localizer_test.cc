@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "centibug/geometry.h"
@@ -12,6 +13,7 @@
 #include "centibug/planner.h"
 #include "centibug/range_sensor.h"
 #include "centibug/world.h"
+#include "scene_runner.h"
 
 namespace centibug {
 namespace {
@@ -162,6 +164,40 @@ TEST(ScanLocalizer, NoDriftStaysPut) {
   const Errors fixed = Drive(world, 0.0, 0.0, true);
   EXPECT_LT(fixed.position, 0.01);
   EXPECT_LT(fixed.heading, 0.005);
+}
+
+// A whole run with drift: the planner's reported estimate (PlannerOverlay::estimated_head),
+// checked here against the true trace on its own, not through the metric's code.
+TEST(ScanLocalizer, TheRunReportsItsEstimateAndItsErrorHonestly) {
+  ScenarioDef scenario =
+      LoadScenario(std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/long_wall.yaml",
+                   centibug_test::SceneLoadOptions());
+  scenario.robot.odometry.per_metre = 0.02;
+  scenario.sim.seed = 3;
+  const centibug_test::SceneRun run = centibug_test::RunScene(scenario);
+  EXPECT_EQ(run.metrics.outcome, "reached") << run.metrics.reason;
+  double worst = 0.0;
+  double worst_raw = 0.0;
+  Pose2 before = run.trace.initial_rakes.front();
+  for (const Frame& frame : run.trace.frames) {
+    ASSERT_TRUE(frame.overlay.estimated_head.has_value());
+    worst = std::max(worst, Distance(frame.overlay.estimated_head->position, before.position));
+    before = frame.rakes.front();
+    ASSERT_TRUE(frame.believed_head.has_value());
+    worst_raw = std::max(worst_raw, Distance(frame.believed_head->position, before.position));
+  }
+  EXPECT_DOUBLE_EQ(run.metrics.localisation_error_max_m, worst);
+  EXPECT_LT(worst, 0.02);
+  EXPECT_GT(worst_raw, 2.0 * worst);  // what odometry alone believed
+}
+
+TEST(ScanLocalizer, NoDriftNoEstimate) {
+  ScenarioDef scenario =
+      LoadScenario(std::string(CENTIBUG_SOURCE_DIR) + "/scenarios/long_wall.yaml",
+                   centibug_test::SceneLoadOptions());
+  const centibug_test::SceneRun run = centibug_test::RunScene(scenario);
+  for (const Frame& frame : run.trace.frames) ASSERT_FALSE(frame.overlay.estimated_head);
+  EXPECT_EQ(run.metrics.localisation_error_max_m, -1.0);
 }
 
 }  // namespace

@@ -54,6 +54,11 @@ struct Metrics {
   /// [m] largest distance of a rake centre (any frame) from the polyline of head positions,
   /// which starts with the initial straight chain (tail to head).
   double max_off_tracking_m = 0.0;
+  /// [m] when the planner reports its localised head pose (PlannerOverlay::estimated_head):
+  /// the largest and the last distance of that estimate from the true head pose at the same
+  /// instant (the start of its step); -1 when it reports none.
+  double localisation_error_max_m = -1.0;
+  double localisation_error_final_m = -1.0;
   std::uint64_t trace_hash = 0;
 };
 

@@ -4,8 +4,8 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -63,7 +63,7 @@ struct Observation {
   std::vector<Pose2> rakes;        ///< centre pose of every rake, head first (odometry)
   double sensor_pan = 0.0;         ///< [rad] relative to the head heading
   Scan scan;                       ///< taken at `time` from the head's sensor
-  TurnLimits allowed_turn;          ///< [rad] largest head turns the joint limit permits now
+  TurnLimits allowed_turn;         ///< [rad] largest head turns the joint limit permits now
   double reversible_distance = 0;  ///< [m] how far the chain can back along its own path
   /// The last step's reverse was cut short: backing further would jack-knife the passive
   /// trailers past the joint limit (robot.kinematics trailer only).
@@ -109,6 +109,10 @@ struct PlannerOverlay {
     Vec2 velocity;  ///< [m/s], eq 9
   };
   std::vector<MovingEstimate> moving_obstacles;
+  /// The head pose the planner estimated for the observation it decided on (the start of the
+  /// step), when it corrects its odometry (the built-in planners do when the odometry
+  /// drifts: docs/algorithms/scan-localisation.md); nullopt otherwise.
+  std::optional<Pose2> estimated_head;
 };
 
 struct Decision {

@@ -125,13 +125,14 @@ void CountCollisions(const Trace& trace, Metrics& m) {
     } else {
       ++m.collisions_static;
     }
-    ++(event.rake == 0 ? m.collisions_head
-                       : event.rake == tail ? m.collisions_tail : m.collisions_body);
+    ++(event.rake == 0      ? m.collisions_head
+       : event.rake == tail ? m.collisions_tail
+                            : m.collisions_body);
     // The step of the event is the first frame that ends at or after it (a contact found
     // inside a step is timed inside it); one at the start has none.
-    const auto frame = std::lower_bound(
-        trace.frames.begin(), trace.frames.end(), event.time,
-        [](const Frame& f, double time) { return f.time < time - 1e-9; });
+    const auto frame =
+        std::lower_bound(trace.frames.begin(), trace.frames.end(), event.time,
+                         [](const Frame& f, double time) { return f.time < time - 1e-9; });
     if (frame != trace.frames.end() && frame->moved == 0.0) ++m.collisions_at_rest;
     if (m.first_collision_time_s < 0.0 || event.time < m.first_collision_time_s) {
       m.first_collision_time_s = event.time;
@@ -156,6 +157,21 @@ void CountExposure(const Trace& trace, Metrics& m) {
     previous_clearance = frame.min_clearance_moving;
   }
   m.discomfort = m.sim_time_s > 0.0 ? near / m.sim_time_s : 0.0;
+}
+
+// A frame's estimate is of the head at the start of its step: the true head then is the
+// previous frame's (the initial chain's for the first).
+void LocalisationErrors(const Trace& trace, Metrics& m) {
+  if (trace.initial_rakes.empty()) return;
+  Vec2 true_head = trace.initial_rakes.front().position;
+  for (const Frame& frame : trace.frames) {
+    if (frame.overlay.estimated_head) {
+      const double error = Distance(frame.overlay.estimated_head->position, true_head);
+      m.localisation_error_max_m = std::max(m.localisation_error_max_m, error);
+      m.localisation_error_final_m = error;
+    }
+    if (!frame.rakes.empty()) true_head = frame.rakes.front().position;
+  }
 }
 
 }  // namespace
@@ -209,6 +225,7 @@ Metrics ComputeMetrics(const ScenarioDef& scenario, const Trace& trace) {
   CountCollisions(trace, m);
   CountExposure(trace, m);
   m.max_off_tracking_m = MaxOffTracking(trace);
+  LocalisationErrors(trace, m);
   m.trace_hash = TraceHash(trace);
   return m;
 }

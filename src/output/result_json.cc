@@ -55,6 +55,10 @@ std::string ResultJson(const ScenarioDef& scenario, const Metrics& metrics) {
   result["scenario"] = scenario.name;
   result["scenario_source"] = scenario.source;
   result["max_off_tracking_m"] = Number(metrics.max_off_tracking_m);
+  if (metrics.localisation_error_max_m >= 0.0) {
+    result["localisation_error_max_m"] = Number(metrics.localisation_error_max_m);
+    result["localisation_error_final_m"] = Number(metrics.localisation_error_final_m);
+  }
   // A string: 64-bit integers do not survive JSON readers that use doubles.
   result["trace_hash"] = fmt::format("{:016x}", metrics.trace_hash);
   result["robot"] = {

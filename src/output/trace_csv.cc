@@ -5,12 +5,26 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 
 #include "centibug/output.h"
 #include "output/render_common.h"
 
 namespace centibug {
+namespace {
+
+// x,y,heading of a pose, or three empty cells (every row keeps the same width).
+template <typename Out>
+void WriteOptionalPose(Out& it, const std::optional<Pose2>& pose) {
+  if (pose) {
+    fmt::format_to(it, ",{},{},{}", pose->position.x, pose->position.y, pose->heading);
+  } else {
+    fmt::format_to(it, ",,,");
+  }
+}
+
+}  // namespace
 
 std::string TraceCsv(const Trace& trace, std::size_t stride) {
   if (stride < 1) throw std::invalid_argument("TraceCsv: stride must be >= 1");
@@ -24,10 +38,14 @@ std::string TraceCsv(const Trace& trace, std::size_t stride) {
   for (std::size_t i = 0; i < rakes; ++i) fmt::format_to(it, ",x{0},y{0},heading{0}", i);
   // Odometry drift adds the head pose the planner believed (docs/noise.md); without drift
   // the file is as it always was.
-  const bool drift = std::any_of(trace.frames.begin(), trace.frames.end(), [](const Frame& f) {
-    return f.believed_head.has_value();
-  });
+  const bool drift = std::any_of(trace.frames.begin(), trace.frames.end(),
+                                 [](const Frame& f) { return f.believed_head.has_value(); });
   if (drift) fmt::format_to(it, ",believed_x0,believed_y0,believed_heading0");
+  // A planner that localises reports the head pose it estimated for the start of the step.
+  const bool estimated = std::any_of(trace.frames.begin(), trace.frames.end(), [](const Frame& f) {
+    return f.overlay.estimated_head.has_value();
+  });
+  if (estimated) fmt::format_to(it, ",estimated_x0,estimated_y0,estimated_heading0");
   fmt::format_to(it, "\n");
   const std::size_t count = trace.frames.size();
   // A row for steps stride, 2 stride, ... and the last one. Its moved_m, turned_rad and
@@ -63,14 +81,8 @@ std::string TraceCsv(const Trace& trace, std::size_t stride) {
         fmt::format_to(it, ",,,");  // keeps every row the same width
       }
     }
-    if (drift) {
-      if (frame.believed_head) {
-        const Pose2& pose = *frame.believed_head;
-        fmt::format_to(it, ",{},{},{}", pose.position.x, pose.position.y, pose.heading);
-      } else {
-        fmt::format_to(it, ",,,");
-      }
-    }
+    if (drift) WriteOptionalPose(it, frame.believed_head);
+    if (estimated) WriteOptionalPose(it, frame.overlay.estimated_head);
     fmt::format_to(it, "\n");
   }
   return fmt::to_string(out);

@@ -58,6 +58,8 @@ void AddOverlay(Fnv1a& h, const PlannerOverlay& overlay) {
     h.Add(c.center);
     h.Add(c.radius);
   }
+  // Only when the planner localises (drifting odometry), so every other trace keeps its hash.
+  if (overlay.estimated_head) h.Add(*overlay.estimated_head);
 }
 
 void AddFrame(Fnv1a& h, const Frame& frame) {

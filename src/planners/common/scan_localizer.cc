@@ -441,7 +441,9 @@ class Localized final : public Planner {
     if (!localizer_.active()) return inner_->Step(observation);
     Observation corrected = observation;
     localizer_.Correct(&corrected);
-    return inner_->Step(corrected);
+    Decision decision = inner_->Step(corrected);
+    decision.overlay.estimated_head = corrected.rakes.front();
+    return decision;
   }
 
  private:

@@ -52,8 +52,10 @@ constexpr double kDriftClampSigmas = 5.0;
 constexpr double kConfirmSeconds = 1.0;
 constexpr double kConfirmGap = 1.0;
 /// [m] a mapped point is seen through when the beams either side of it reach this much
-/// farther (plus three sigmas of range noise).
+/// farther, plus kSeeThroughSigmas sigmas of the stated range noise (the mapped point and the
+/// beam now each carry their own).
 constexpr double kSeeThroughMargin = 0.1;
+constexpr double kSeeThroughSigmas = 6.0;
 /// With the localiser on, the planner is told this fraction of the goal tolerance.
 constexpr double kAimedTolerance = 0.7;
 /// [m^2], [rad^2] least variance kept, so the prior's information stays finite.
@@ -161,7 +163,8 @@ void ScanLocalizer::Reset(const Problem& problem) {
   per_radian_ = problem.chain.odometry.per_radian;
   // A return's distance to the wall mapped from earlier returns: its range noise and the
   // map's own (the earlier returns' noise, the 1 cm merge).
-  point_sigma_ = 0.01 + 2.0 * problem.sensor.noise_stddev;
+  range_sigma_ = problem.sensor.noise_stddev;
+  point_sigma_ = 0.01 + 2.0 * range_sigma_;
   // The pose at the start is known (the problem's start); the odometry's errors are as
   // declared: k_h and k_d ~ N(0, per_metre^2), k_a ~ N(0, per_radian^2).
   for (int i = 0; i < 3; ++i) covariance_[7 * i] = kMinVariance;
@@ -170,11 +173,9 @@ void ScanLocalizer::Reset(const Problem& problem) {
   covariance_[7 * 5] = std::max(per_radian_ * per_radian_, kMinVariance);
 }
 
-double ScanLocalizer::PositionSigma() const {
-  return std::sqrt(std::max(covariance_[7], covariance_[14]));
+double ScanLocalizer::WeighedPoseVariance() const {
+  return covariance_[0] * kLeverSquared + covariance_[7] + covariance_[14];
 }
-
-double ScanLocalizer::HeadingSigma() const { return std::sqrt(covariance_[0]); }
 
 void ScanLocalizer::Predict(const Pose2& believed_head) {
   if (!last_head_) return;
@@ -247,11 +248,9 @@ void ScanLocalizer::Correct(Observation* observation) {
     // Only what odometry has made uncertain since the last match is matched again: the
     // same map seen again is no new evidence, and matching it every few degrees of a turn
     // that odometry knows exactly would pile up the match's own small bias.
-    const double grown =
-        covariance_[0] * kLeverSquared + covariance_[7] + covariance_[14] - variance_after_match_;
-    if (mapped_any_ && grown >= kMinGrowth) {
+    if (mapped_any_ && WeighedPoseVariance() - variance_after_match_ >= kMinGrowth) {
       if (const std::optional<Fix> fix = Match(points, normals, head)) Update(*fix, head);
-      variance_after_match_ = covariance_[0] * kLeverSquared + covariance_[7] + covariance_[14];
+      variance_after_match_ = WeighedPoseVariance();
     }
     Scan corrected = scan;
     corrected.sensor_pose = correction_.Apply(scan.sensor_pose);
@@ -327,21 +326,19 @@ std::optional<ScanLocalizer::Fix> ScanLocalizer::Match(const std::vector<Vec2>& 
   }
   const std::optional<Mat3> posterior = Inverse(information);
   if (!posterior) return std::nullopt;
-  return Fix{delta, *posterior};
+  return Fix{delta, *posterior, pose_covariance, *prior};
 }
 
 void ScanLocalizer::Update(const Fix& fix, Vec2 head) {
   // The match observes the pose's error only; the drift's errors follow through their
   // covariance with it: gain G = P[:, pose] P_pose^-1 (Gaussian conditioning).
-  Mat3 pose_covariance = PoseBlock(covariance_);
-  KeepPositive(&pose_covariance);
-  const std::optional<Mat3> pose_information = Inverse(pose_covariance);
-  if (!pose_information) return;
+  const Mat3& pose_covariance = fix.prior;
+  const Mat3& pose_information = fix.prior_information;
   std::array<double, 18> gain{};  // 6 x 3
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 3; ++j) {
       for (int k = 0; k < 3; ++k)
-        gain[3 * i + j] += covariance_[6 * i + k] * (*pose_information)[3 * k + j];
+        gain[3 * i + j] += covariance_[6 * i + k] * pose_information[3 * k + j];
     }
   }
   for (int i = 3; i < 6; ++i) {
@@ -378,7 +375,7 @@ void ScanLocalizer::ClearSeenThrough(const Scan& scan) {
   if (scan.size() < 2 || !(scan.angle_increment > 0.0)) return;
   const Vec2 sensor = scan.sensor_pose.position;
   const double reach = scan.range_max;
-  const double margin = kSeeThroughMargin + 3.0 * (point_sigma_ - 0.01);
+  const double margin = kSeeThroughMargin + kSeeThroughSigmas * range_sigma_;
   // The beam reaches past `distance`: no return, or one beyond it (not unknown, not the body).
   const auto passes = [&](std::size_t i, double distance) {
     if (scan.OwnBody(i) || std::isnan(scan.ranges[i])) return false;

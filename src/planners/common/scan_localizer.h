@@ -2,7 +2,7 @@
 // shown its poses corrected against the returns it has seen before. A point-to-line ICP
 // (Y. Chen, G. Medioni, "Object modelling by registration of multiple range images", Image
 // and Vision Computing 10(3), 1992; Censi's PL-ICP, ICRA 2008, is the 2D form) with the
-// odometry as a prior, one Gauss-Newton solve a match. docs/noise.md "Localisation".
+// odometry as a prior. docs/algorithms/scan-localisation.md.
 #pragma once
 
 #include <array>
@@ -26,6 +26,9 @@ struct PoseCorrection {
   Pose2 Apply(const Pose2& believed) const;
 };
 
+/// [m] the localiser's map keeps one return in this distance.
+inline constexpr double kMapSpacing = 0.04;
+
 /// The localiser of one run. It keeps a map of the returns it has seen (placed with the
 /// corrected poses) and, every few centimetres driven or degrees turned, matches the scan
 /// against it. The odometry's own error model (ChainDef::odometry: a distance scale, a
@@ -35,8 +38,6 @@ struct PoseCorrection {
 /// of a moving obstacle pulls the pose no faster than the drift could, and once the errors
 /// are learnt, the stretches with nothing in sight are driven on calibrated odometry.
 /// Off (Correct does nothing) unless the robot's odometry is declared to drift.
-/// [m] the localiser's map keeps one return in this distance.
-inline constexpr double kMapSpacing = 0.04;
 
 class ScanLocalizer {
  public:
@@ -49,22 +50,21 @@ class ScanLocalizer {
   /// Corrects every rake pose and the scan's sensor pose in place and adds the scan's
   /// returns to the map.
   void Correct(Observation* observation);
-  const PoseCorrection& correction() const { return correction_; }
   /// The odometry's errors as estimated so far: heading drift [rad/m], distance scale, turn
   /// scale (docs/noise.md's k_h, k_d, k_a).
   const Vec3& drift() const { return drift_; }
-  /// [m] one-sigma position uncertainty of the corrected head (the larger axis).
-  double PositionSigma() const;
-  /// [rad] one-sigma heading uncertainty of the corrected head.
-  double HeadingSigma() const;
   /// Scans matched against the map so far.
   std::size_t matches() const { return matches_; }
 
  private:
   struct Fix {
-    Vec3 delta;       ///< (turn about the head, move x, move y) to apply to the correction
-    Mat3 covariance;  ///< of the head pose's error after it
+    Vec3 delta;              ///< (turn about the head, move x, move y) to apply to the correction
+    Mat3 covariance;         ///< of the head pose's error after it
+    Mat3 prior;              ///< the pose block of the covariance before it (the match's prior)
+    Mat3 prior_information;  ///< its inverse
   };
+  /// [m^2] the pose's variance: position plus heading at kLeverSquared.
+  double WeighedPoseVariance() const;
   /// Compensates the believed motion since the last observation with the estimated drift
   /// and grows the covariance by what is not known of it.
   void Predict(const Pose2& believed_head);
@@ -92,6 +92,7 @@ class ScanLocalizer {
   bool active_ = false;
   double per_metre_ = 0.0;
   double per_radian_ = 0.0;
+  double range_sigma_ = 0.0;  ///< [m] the sensor's stated range noise
   double point_sigma_ = 0.0;  ///< [m] of one return's distance to the mapped wall
   PoseCorrection correction_;
   Vec3 drift_{};  ///< estimated k_h, k_d, k_a

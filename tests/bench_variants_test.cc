@@ -151,7 +151,7 @@ Suite VariantSuite() {
       "  - {name: clean}\n"
       "  - {name: noisy, sensor: {noise_stddev: 0.02}}\n"
       "  - {name: short_chain, robot: {rakes: 3}}\n"
-      "planners: [mcsb, bug2]\nseeds: [1, 2]\nlimits: {max_time_s: 40}\n");
+      "planners: [mcsb, dwa]\nseeds: [1, 2]\nlimits: {max_time_s: 40}\n");
 }
 
 RunTable RunVariants(const Suite& suite, int jobs, int shard_k = 1, int shard_n = 1) {
@@ -192,25 +192,26 @@ TEST(BenchVariants, RunOrderIsCasesVariantsPlannersSeeds) {
     EXPECT_EQ(row[Column("run")], std::to_string(i));
     EXPECT_EQ(row[Column("scenario")], i < 12 ? "open_field" : "wide_gap");
     EXPECT_EQ(row[Column("variant")], expected_variants[i / 4 % 3]);
-    EXPECT_EQ(row[Column("planner")], i / 2 % 2 == 0 ? "mcsb" : "bug2");
+    EXPECT_EQ(row[Column("planner")], i / 2 % 2 == 0 ? "mcsb" : "dwa");
     EXPECT_EQ(row[Column("seed")], std::to_string(i % 2 + 1));
     EXPECT_NE(row[Column("outcome")], "error") << row[Column("reason")];
   }
-  // The variant reaches the run (wide_gap, runs 12-23): noise makes the two seeds differ and
-  // changes the clean trace; without noise both seeds give the same trace.
+  // The variant reaches the run (wide_gap, runs 12-23): without noise both seeds give the
+  // same trace; noise makes DWA's two seeds differ (it scores its motions on the ranges
+  // themselves) and changes its clean trace. MCSB's noise margins can leave every decision,
+  // and so its trace, as it was without noise (they do here).
   const std::size_t hash = Column("trace_hash");
-  EXPECT_EQ(table.rows[12][hash], table.rows[13][hash]);  // clean, seeds 1 and 2
-  EXPECT_NE(table.rows[16][hash], table.rows[17][hash]);  // noisy, seeds 1 and 2
-  // Clean vs noisy: noise changes the trace of at least one seed (MCSB's noise margins can
-  // leave one seed's decisions, and so its hash, as they were without noise).
-  EXPECT_TRUE(table.rows[12][hash] != table.rows[16][hash] ||
-              table.rows[13][hash] != table.rows[17][hash]);
+  EXPECT_EQ(table.rows[12][hash], table.rows[13][hash]);  // clean MCSB, seeds 1 and 2
+  EXPECT_EQ(table.rows[14][hash], table.rows[15][hash]);  // clean DWA, seeds 1 and 2
+  EXPECT_NE(table.rows[18][hash], table.rows[19][hash]);  // noisy DWA, seeds 1 and 2
+  EXPECT_TRUE(table.rows[14][hash] != table.rows[18][hash] ||
+              table.rows[15][hash] != table.rows[19][hash]);
   EXPECT_NE(table.rows[12][hash], table.rows[20][hash]);  // clean vs short chain
 
   // A suite without variants: one "default" variant, the same runs as the clean variant.
   const Suite plain = Parse(
       "name: vt\nscenarios: [../scenarios/open_field.yaml, ../scenarios/wide_gap.yaml]\n"
-      "planners: [mcsb, bug2]\nseeds: [1, 2]\nlimits: {max_time_s: 40}\n");
+      "planners: [mcsb, dwa]\nseeds: [1, 2]\nlimits: {max_time_s: 40}\n");
   ASSERT_EQ(plain.variants.size(), 1u);
   EXPECT_EQ(plain.variants[0].name, "default");
   const RunTable default_table = RunVariants(plain, 1);

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "centibug/motion_models.h"
+#include "centibug/random.h"
 #include "centibug/range_sensor.h"
 #include "centibug/world.h"
 #include "planners/common/corridor.h"
@@ -66,6 +68,49 @@ TEST(Tracker, StaticWallSeenFromAFastRobotIsNeverMoving) {
   const Tracked tracked = Track(world, Pose2{{-1.0, 0.2}, kPi / 2}, {1.0, 0.1}, 60, &tracker, &memory);
   EXPECT_EQ(tracked.moving_scans, 0);
   EXPECT_GT(memory.size(), 50u);
+}
+
+// The end of a wall 9 cm beside a noisy sensor (u_trap_inside, range noise 0.01, seed 2):
+// a return pushed along its beam by the noise lies, seen from where the sensor was 0.3 s
+// before, past the wall's corner, where that scan's beams went on. Only the allowance that
+// asks the old scan to have seen through the return's beam deeper as well keeps the wall
+// static; a moving disc is still classed moving with it.
+int NoisyWallEndMovingScans(double allowance, std::uint64_t seed, Vec2 disc_velocity) {
+  World world;
+  world.AddStatic(MakeRectangle(Pose2{{1.7, 2.4}, 0.0}, 0.1, 1.2));  // bottom end at y = 1.8
+  if (disc_velocity != Vec2{}) {
+    world.AddMoving(Circle{{0.0, 0.0}, 0.15},
+                    ConstantVelocityMotion(Pose2{{0.8, 1.0}, 0.0}, disc_velocity));
+  }
+  RangeSensorDef def;
+  def.noise_stddev = 0.01;
+  Rng rng(seed);
+  TrackerParams params;
+  params.free_margin += 3.0 * def.noise_stddev;
+  params.range_allowance = allowance;
+  ObstacleTracker tracker(params);
+  int moving_scans = 0;
+  for (int step = 0; step < 40; ++step) {  // past the wall end along -x at 0.2 m/s
+    const double t = step * kDt;
+    const Pose2 pose{{1.85 - 0.2 * t, 1.71}, kPi - 0.08};
+    const Scan scan = Sense(world, t, pose, def, &rng);
+    const TrackerUpdate update =
+        tracker.Update(scan, ExtractFeatures(scan, FeatureParams{}), nullptr);
+    moving_scans += update.moving.empty() ? 0 : 1;
+  }
+  return moving_scans;
+}
+
+TEST(Tracker, NoisyWallEndBesideTheSensorStaysStatic) {
+  int without = 0;
+  int with = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    without += NoisyWallEndMovingScans(0.0, seed, {}) > 0 ? 1 : 0;
+    with += NoisyWallEndMovingScans(0.02, seed, {}) > 0 ? 1 : 0;
+  }
+  EXPECT_GT(without, 0) << "the geometry no longer shows the false classification";
+  EXPECT_EQ(with, 0);
+  EXPECT_GT(NoisyWallEndMovingScans(0.02, 1, {0.0, 0.6}), 0);
 }
 
 TEST(Tracker, MovingObstacleLeavesNoTrailInStaticMemory) {

@@ -82,9 +82,11 @@ double McsbPlanner::ResetRules(const Problem& problem) {
   seen_moving_ = false;
   memory_ = PointMemory{};
   scan_points_.clear();
-  // A return counts against an old beam's free range only beyond the noise: 3 sigma more.
+  // A return counts against an old beam's free range only beyond the noise: 3 sigma more,
+  // and only if the old beam also passed 2 sigma deeper along the return's own beam.
   TrackerParams tracking;
   tracking.free_margin += kNoiseSigmas * sigma;
+  tracking.range_allowance = kDeeperSigmas * sigma;
   tracker_ = ObstacleTracker{tracking};
   moving_.clear();
   virtual_.clear();

@@ -117,6 +117,12 @@ class McsbPlanner : public DecisionEngine {
 
   static constexpr double kNoiseSigmas = 3.0;  ///< range noise allowance, in sigmas
   static constexpr double kEdgeSigmas = 5.0;   ///< range jump that makes an edge, in sigmas
+  /// How much deeper along its beam a return must also lie in old free space to count as
+  /// moved in (TrackerParams::range_allowance), in sigmas. Measured on the canonical scenes
+  /// x seeds 1-10 (BENCHMARKS.md, noise): 3 lets a slow obstacle's face move farther before
+  /// it counts (range 0.03: two more moving_several collisions against one at 2); 1 leaves
+  /// more wall ends classed as moving (range 0.01: one success fewer).
+  static constexpr double kDeeperSigmas = 2.0;
 
   McsbParams params_;
   double radius_ = 0.0;

@@ -32,6 +32,15 @@ Vec2 CentreSlope(const std::deque<std::pair<double, Vec2>>& centres) {
 
 ObstacleTracker::ObstacleTracker(TrackerParams params) : params_(params) {}
 
+bool ObstacleTracker::SeenThrough(const Scan& reference, Vec2 sensor, Vec2 point) const {
+  if (!ScanSeesThrough(reference, point, params_.free_margin)) return false;
+  if (params_.range_allowance <= 0.0) return true;
+  const Vec2 deeper = point + Normalized(point - sensor) * params_.range_allowance;
+  // The old beam's own noise is allowed for once: the margin without the allowance.
+  return ScanSeesThrough(reference, deeper,
+                         std::max(0.0, params_.free_margin - params_.range_allowance));
+}
+
 const Scan* ObstacleTracker::Reference(double now) const {
   for (auto it = past_.rbegin(); it != past_.rend(); ++it) {
     if (it->time <= now - params_.baseline) return &*it;
@@ -82,7 +91,7 @@ TrackerUpdate ObstacleTracker::Update(const Scan& scan, const ScanFeatures& feat
       for (std::size_t k = 0; k < points.size(); ++k) {
         const int rest = static_cast<int>(points.size() - k);
         if (!moves_in(violating + rest)) break;
-        violating += ScanSeesThrough(*reference, points[k], params_.free_margin) ? 1 : 0;
+        violating += SeenThrough(*reference, scan.sensor_pose.position, points[k]) ? 1 : 0;
       }
     }
     const bool moved_in = moves_in(violating);

@@ -21,6 +21,10 @@ struct TrackerParams {
   double baseline = 0.3;        ///< [s] how far back a scan must be to compare against
   double history = 1.0;         ///< [s] how long scans are kept
   double free_margin = 0.03;    ///< [m] a return this much inside an old beam's free range
+  /// [m] range noise allowance: a return counts as moved in only if the old scan saw through
+  /// it also this much farther along its own beam (where the surface may really be). From
+  /// another viewpoint a noisy return on a face beside a corner lies past the corner.
+  double range_allowance = 0.0;
   double violating_fraction = 0.3;  ///< of a cluster's returns, to class it as moving
   int min_violating = 3;        ///< returns, likewise
   double gate = 0.4;            ///< [m] farthest a tracked obstacle moves between scans
@@ -57,6 +61,9 @@ class ObstacleTracker {
 
  private:
   const Scan* Reference(double now) const;
+  /// Whether `reference` saw through the return `point` seen from `sensor` (and through the
+  /// range allowance beyond it).
+  bool SeenThrough(const Scan& reference, Vec2 sensor, Vec2 point) const;
 
   TrackerParams params_;
   std::deque<Scan> past_;

@@ -35,7 +35,7 @@ const std::vector<ParamSpec>& McsbParamSpecs() {
        "(centibug's whole-body M8; 0: the paper's wait)"},
       {"enclosure_proof", 1.0, 0.0, 1.0, "bool",
        "end 'unreachable' once the seen obstacles enclose the goal or the robot (centibug's)"},
-      {"max_decisions", 500.0, 1.0, 1e6, "count",
+      {"max_decisions", 400.0, 1.0, 1e6, "count",
        "loop guard: stuck after this many decisions (sub-goals that keep coming back)"},
     });
     return all;

@@ -39,7 +39,7 @@ struct McsbParams {
   bool evade = true;
   /// Prove "unreachable" from S_obs (enclosure.h) at each decision point: centibug's own.
   bool enclosure_proof = true;
-  int max_decisions = 500;  ///< loop guard: more decisions than this -> stuck
+  int max_decisions = 400;  ///< loop guard: more decisions than this -> stuck
 
   /// The registry's specs are the defaults (one source); planner_registry_test checks that
   /// McsbParamsFrom(the specs' defaults) equals McsbParams{}.

@@ -78,7 +78,7 @@ def pedestrian_steps(data):
 class Line:
     """The straight start-goal line, the chain on it and its cells of one step's travel."""
 
-    def __init__(self, data):
+    def __init__(self, data, speed):
         robot = data["robot"]
         rakes = data["frames"][0]["r"]
         self.start = (data["start"][0], data["start"][1])
@@ -88,8 +88,9 @@ class Line:
         self.chain = sum(math.hypot(p[0] - q[0], p[1] - q[1]) for p, q in zip(rakes, rakes[1:]))
         self.rake = math.hypot(robot["length"] / 2, robot["width"] / 2)
         self.dt = data["dt"]
-        self.ds = None  # [m] one step's travel: speed x dt
-        self.goal_arc = length - data["goal_tolerance"]
+        self.ds = speed * self.dt  # [m] one step's travel
+        # Cells of one step's travel from the start to where the goal counts as reached.
+        self.cells = int(math.floor((length - data["goal_tolerance"]) / self.ds)) + 1
 
     def blocked(self, ped):
         """Head arcs (lo, hi) at which the chain overlaps pedestrian `ped`, or None."""
@@ -117,7 +118,7 @@ def cells_blocked(line, peds, cell_arcs, known=None):
 
 def clairvoyant(line, steps):
     """[s] when the goal is first reachable knowing every future, or None."""
-    n = int(math.floor(line.goal_arc / line.ds)) + 1
+    n = line.cells
     arcs = np.arange(n) * line.ds
     reach = np.zeros(n, bool)
     reach[0] = True
@@ -173,7 +174,7 @@ def plan_first_move(line, steps, now, cell, known, horizon_steps, n):
 
 def seen_only(line, steps, fov, sensor_range, horizon):
     """('reached' | 'collision' | 'timeout', time [s]) for the planner that knows what it saw."""
-    n = int(math.floor(line.goal_arc / line.ds)) + 1
+    n = line.cells
     horizon_steps = max(1, int(round(horizon / line.dt)))
     known, cell = set(), 0
     for now in range(len(steps) - 1):
@@ -202,8 +203,7 @@ def judge(job):
     row = {"scenario": name, "still": data["metrics"]["outcome"]}
     if row["still"] == "collision":
         return row  # unavoidable at rest: nobody wins it by waiting where it starts
-    line = Line(data)
-    line.ds = speed * line.dt
+    line = Line(data, speed)
     steps = pedestrian_steps(data)
     t = clairvoyant(line, steps)
     row["clairvoyant"] = "reached" if t is not None else "no"

@@ -23,16 +23,17 @@ struct Tracked {
   int moving_scans = 0;
 };
 
-// Scans `world` from a sensor that moves with `sensor_velocity` for `steps` steps.
+// Scans `world` from a sensor that moves with `sensor_velocity` for `steps` steps (`rng`:
+// the range noise of `def`, if it has any).
 Tracked Track(const World& world, Pose2 sensor, Vec2 sensor_velocity, int steps,
-              ObstacleTracker* tracker, PointMemory* memory) {
-  const RangeSensorDef def;
+              ObstacleTracker* tracker, PointMemory* memory, const RangeSensorDef& def = {},
+              Rng* rng = nullptr) {
   Tracked result;
   for (int step = 0; step < steps; ++step) {
     const double t = step * kDt;
     Pose2 pose = sensor;
     pose.position = sensor.position + sensor_velocity * t;
-    const Scan scan = Sense(world, t, pose, def, nullptr);
+    const Scan scan = Sense(world, t, pose, def, rng);
     const TrackerUpdate update = tracker->Update(scan, ExtractFeatures(scan, FeatureParams{}), memory);
     for (const Vec2& p : update.static_points) memory->Insert(p);
     result.moving = update.moving;
@@ -89,16 +90,11 @@ int NoisyWallEndMovingScans(double allowance, std::uint64_t seed, Vec2 disc_velo
   params.free_margin += 3.0 * def.noise_stddev;
   params.range_allowance = allowance;
   ObstacleTracker tracker(params);
-  int moving_scans = 0;
-  for (int step = 0; step < 40; ++step) {  // past the wall end along -x at 0.2 m/s
-    const double t = step * kDt;
-    const Pose2 pose{{1.85 - 0.2 * t, 1.71}, kPi - 0.08};
-    const Scan scan = Sense(world, t, pose, def, &rng);
-    const TrackerUpdate update =
-        tracker.Update(scan, ExtractFeatures(scan, FeatureParams{}), nullptr);
-    moving_scans += update.moving.empty() ? 0 : 1;
-  }
-  return moving_scans;
+  PointMemory memory;
+  // Past the wall end along -x at 0.2 m/s.
+  return Track(world, Pose2{{1.85, 1.71}, kPi - 0.08}, {-0.2, 0.0}, 40, &tracker, &memory, def,
+               &rng)
+      .moving_scans;
 }
 
 TEST(Tracker, NoisyWallEndBesideTheSensorStaysStatic) {

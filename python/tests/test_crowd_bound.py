@@ -27,8 +27,7 @@ def crossing(cross_x, cross_t, ped_speed=1.0, duration=30.0, from_side=-1.0):
     data = {"frames": frames, "frame_stride": 1, "dt": DT, "start": [0.0, 0.0, 0.0],
             "goal": [2.0, 0.0], "goal_tolerance": 0.05,
             "robot": {"length": 0.05, "width": 0.06, "rakes": 6}}
-    line = bound.Line(data)
-    line.ds = SPEED * DT
+    line = bound.Line(data, SPEED)
     return line, bound.pedestrian_steps(data)
 
 
